@@ -87,11 +87,15 @@ fn hub_loads(k: u64) -> [f64; 7] {
     ]
 }
 
+/// Samples of [`hub_loads`] the cycles go round, computed before timing
+/// (the sines would otherwise be a quarter of the NARX cycle).
+const TABLE: usize = 6283;
+
 /// One cycle at tick `k`; panics if the FMU refused it.
-fn cycle<M: Model>(c: Fmi2Component, k: u64, y: &mut [f64; 9]) {
+fn cycle<M: Model>(c: Fmi2Component, table: &[[f64; 7]], k: u64, y: &mut [f64; 9]) {
     const U_VR: [u32; 7] = [0, 1, 2, 3, 4, 5, 6];
     const Y_VR: [u32; 9] = [7, 8, 9, 10, 11, 12, 13, 14, 15];
-    let u = hub_loads(k);
+    let u = &table[k as usize % TABLE];
     // SAFETY: our live instance and arrays of the stated lengths.
     unsafe {
         let s1 = api::set_real::<M>(c, U_VR.as_ptr(), 7, black_box(u.as_ptr()));
@@ -102,17 +106,18 @@ fn cycle<M: Model>(c: Fmi2Component, k: u64, y: &mut [f64; 9]) {
     black_box(y);
 }
 
-fn per_step<M: Model>(c: Fmi2Component, k: &mut u64, steps: u64) -> f64 {
+fn per_step<M: Model>(c: Fmi2Component, table: &[[f64; 7]], k: &mut u64, steps: u64) -> f64 {
     let mut y = [0.0; 9];
     let t = Instant::now();
     for _ in 0..steps {
-        cycle::<M>(c, *k, &mut y);
+        cycle::<M>(c, table, *k, &mut y);
         *k += 1;
     }
     t.elapsed().as_secs_f64() / steps as f64
 }
 
 fn steps(c: &mut Criterion) {
+    let table: Vec<[f64; 7]> = (0..TABLE as u64).map(hub_loads).collect();
     let narx = started::<NarxFmu>();
     let physics = started::<PhysicsFmu>();
     let (mut kn, mut kp) = (0u64, 0u64);
@@ -121,7 +126,7 @@ fn steps(c: &mut Criterion) {
         "WishboneNarx: fmi2SetReal(7) + fmi2DoStep(1 ms) + fmi2GetReal(9)",
         |b| {
             b.iter(|| {
-                cycle::<NarxFmu>(narx, kn, &mut y);
+                cycle::<NarxFmu>(narx, &table, kn, &mut y);
                 kn += 1;
             })
         },
@@ -130,7 +135,7 @@ fn steps(c: &mut Criterion) {
         "WishbonePhysics: fmi2SetReal(7) + fmi2DoStep(1 ms) + fmi2GetReal(9)",
         |b| {
             b.iter(|| {
-                cycle::<PhysicsFmu>(physics, kp, &mut y);
+                cycle::<PhysicsFmu>(physics, &table, kp, &mut y);
                 kp += 1;
             })
         },
@@ -138,8 +143,8 @@ fn steps(c: &mut Criterion) {
     // The ratio from interleaved runs of equal length, so both see the same machine load.
     let (mut tn, mut tp) = (0.0, 0.0);
     for _ in 0..5 {
-        tn += per_step::<NarxFmu>(narx, &mut kn, 20_000);
-        tp += per_step::<PhysicsFmu>(physics, &mut kp, 2_000);
+        tn += per_step::<NarxFmu>(narx, &table, &mut kn, 20_000);
+        tp += per_step::<PhysicsFmu>(physics, &table, &mut kp, 2_000);
     }
     println!(
         "one 1 ms cycle: WishboneNarx {:.0} ns, WishbonePhysics {:.0} ns, physics / NARX = {:.1}",

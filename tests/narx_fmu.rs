@@ -100,7 +100,12 @@ fn held_static_load_is_an_equilibrium_from_t0() {
     // The static strut force of PHYSICS.md (864.3 N) within 3 %: the racetrack
     // never holds the design load still, so this fixed point is extrapolated
     // (2.2 % with the shipped weights). At rest a_wc is zero by construction.
-    assert!(y[..3].iter().all(|a| a.abs() < 1e-12), "at rest: a_wc = 0");
+    // Zero to rounding: the tracker sums the weights over the delays, the
+    // network adds tap by tap (2e-12 m/s2 seen).
+    assert!(
+        y[..3].iter().all(|a| a.abs() < 1e-10),
+        "at rest: a_wc = 0: {y:?}"
+    );
     let f = (y[3] * y[3] + y[4] * y[4] + y[5] * y[5]).sqrt();
     assert!(
         (f - 864.3).abs() < 0.03 * 864.3,
@@ -161,8 +166,10 @@ fn outputs_equal_the_library_closed_loop_less_its_rest_and_v_wc_integrates_a_wc(
         let y = outputs(&fmu);
         for c in 0..3 {
             let want = ya[3 * k + c] - rest[3 * k + c];
+            // One Newton step per sample follows the fixed point with a
+            // second-order error: 1.2e-6 m/s2 at most on this input.
             assert!(
-                (y[c] - want).abs() < 1e-6,
+                (y[c] - want).abs() < 5e-6,
                 "a_wc_{c} at step {k}: {} vs {want}",
                 y[c]
             );

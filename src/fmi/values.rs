@@ -27,14 +27,21 @@ pub enum ValueError {
 }
 
 /// The variable of type `ty` with value reference `vr`.
+///
+/// Our tables list the Reals in value-reference order from 0, so entry
+/// `vr` is tried first (one comparison on the 1 ms path); the scan finds
+/// every other variable.
+#[inline]
 pub fn find(
     table: &'static [Variable],
     ty: VarType,
     vr: u32,
 ) -> Result<&'static Variable, ValueError> {
+    let is = |v: &&Variable| v.vr == vr && v.ty == ty;
     table
-        .iter()
-        .find(|v| v.vr == vr && v.ty == ty)
+        .get(vr as usize)
+        .filter(is)
+        .or_else(|| table.iter().find(is))
         .ok_or(ValueError::Unknown { vr, ty })
 }
 

@@ -21,7 +21,7 @@
 //!   network's small steady-state error, which a maneuver with little wheel
 //!   motion (straight-line acceleration, braking) turns into a large nMAE and
 //!   v_wc into a ramp, is removed while its dynamics stay. The fixed point is
-//!   followed by two warm-started Newton steps per sample.
+//!   followed by one warm-started Newton step per sample.
 //! - v_wc is the trapezoidal integral of a_wc from rest, the only velocity
 //!   information the thesis' networks carry, through a washout
 //!   ([`V_WC_WASHOUT`]) so that integrated errors do not ramp up.
@@ -188,14 +188,16 @@ pub struct NarxFmu {
     /// a_wc [m/s2], F_lcas [N], v_wc [m/s] in value-reference order.
     outputs: [f64; 9],
     in_envelope: bool,
-    /// Follows the a_wc network's fixed point for the current input.
-    a_wc_rest: ClosedLoop,
     /// An excursion began at the last step and is not yet logged.
     pending_warning: Option<Warning>,
 }
 
-/// Newton steps per sample that follow the a_wc fixed point.
-const REST_NEWTON_STEPS: usize = 2;
+/// Newton steps per sample that follow the a_wc fixed point. One suffices:
+/// from the last sample's fixed point the step converges quadratically, so
+/// the error left is second order in 1 ms of input change (at most 1.2e-6
+/// m/s2 on the load sweep of `tests/narx_fmu.rs`, four orders below the
+/// network's own error) and does not accumulate.
+const REST_NEWTON_STEPS: usize = 1;
 /// [s] time constant of the washout that keeps v_wc from drifting: the
 /// wheel centre's velocity has no mean, the integral of a network's small
 /// errors does. 0.5 s passes wheel motion above about 0.3 Hz.
@@ -209,7 +211,6 @@ impl NarxFmu {
             Net::load(resources, &NETWORKS[1])?,
         ];
         Ok(NarxFmu {
-            a_wc_rest: nets[0].closed_loop.clone(),
             nets,
             inputs: [0.0; N_INPUTS],
             outputs: [0.0; 9],
@@ -307,10 +308,6 @@ impl Model for NarxFmu {
             let o = (net.vr0 - VR_A_WC) as usize;
             net.closed_loop.last_output(&mut self.outputs[o..o + 3]);
         }
-        let n = self.nets[0].n_inputs;
-        self.a_wc_rest
-            .reset_at_equilibrium(&self.nets[0].u[..n])
-            .map_err(|e| ModelError::Step(format!("initialization: {e}")))?;
         // At rest: a_wc and v_wc are zero.
         self.outputs[0..3].fill(0.0);
         self.outputs[6..9].fill(0.0);
@@ -328,10 +325,10 @@ impl Model for NarxFmu {
             net.closed_loop
                 .step(&net.u[..n], &mut self.outputs[o..o + 3]);
         }
-        let n = self.nets[0].n_inputs;
+        let a_wc = &mut self.nets[0];
         let mut rest = [0.0; 3];
-        self.a_wc_rest
-            .track_equilibrium(&self.nets[0].u[..n], REST_NEWTON_STEPS, &mut rest);
+        a_wc.closed_loop
+            .track_equilibrium(&a_wc.u[..a_wc.n_inputs], REST_NEWTON_STEPS, &mut rest);
         for (a, r) in self.outputs[..3].iter_mut().zip(rest) {
             *a -= r;
         }
@@ -364,7 +361,8 @@ impl Model for NarxFmu {
             put(state.len() as f64);
             state.iter().for_each(|&x| put(x));
         }
-        self.a_wc_rest
+        self.nets[0]
+            .closed_loop
             .equilibrium_guess()
             .iter()
             .for_each(|&x| put(x));
@@ -413,8 +411,8 @@ impl Model for NarxFmu {
         self.inputs = inputs;
         self.outputs = outputs;
         self.in_envelope = in_envelope;
+        next[0].closed_loop.set_equilibrium_guess(&rest);
         self.nets = next;
-        self.a_wc_rest.set_equilibrium_guess(&rest);
         self.pending_warning = None;
         Ok(())
     }

@@ -14,13 +14,15 @@
 //! - [`dataset`]: training signals from the maneuver and target files.
 //! - [`fmu`]: `WishboneNarx`, both networks as an FMU model.
 //! - [`model`], [`closed_loop`], [`weights`]: the trained model, its
-//!   stepper and its JSON file.
+//!   stepper and its JSON file; [`equilibrium`]: the closed loop's fixed
+//!   point with the inputs held.
 //! - [`search`]: hyperparameter grid search.
 //! - [`synthetic`]: systems with known equations for validation and benches.
 
 pub mod closed_loop;
 pub mod dataset;
 pub mod division;
+pub mod equilibrium;
 pub mod fmu;
 pub mod gram;
 pub mod init;

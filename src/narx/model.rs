@@ -67,7 +67,7 @@ impl NarxModel {
     pub fn simulate_from_equilibrium(
         &self,
         u: &[f64],
-    ) -> Result<Vec<f64>, super::closed_loop::EquilibriumError> {
+    ) -> Result<Vec<f64>, super::equilibrium::EquilibriumError> {
         let (nu, ny) = (self.net.arch.n_inputs, self.net.arch.n_outputs);
         let mut cl = self.closed_loop();
         cl.reset_at_equilibrium(&u[..nu])?;

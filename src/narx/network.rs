@@ -144,24 +144,64 @@ impl Architecture {
     }
 }
 
-/// Dot product with four independent partial sums: a single accumulator
-/// would make the hidden layer a chain of `R` dependent additions (latency
-/// bound, 2x slower for R = 36).
+/// Dot product with four independent partial sums `s_j = sum a_4k+j b_4k+j`,
+/// added as `(s_0 + s_1) + (s_2 + s_3) + tail`: a single accumulator would
+/// make the hidden layer a chain of `R` dependent additions (latency bound,
+/// 2x slower for R = 36). Every caller, trainer and FMU, gets the same bits.
 #[inline]
 pub fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let n = a.len().min(b.len());
+    let (a, b) = (&a[..n], &b[..n]);
+    let body = n - n % 4;
+    let (s01, s23) = lanes(&a[..body], &b[..body]);
+    let mut tail = 0.0;
+    for (x, y) in a[body..].iter().zip(&b[body..]) {
+        tail += x * y;
+    }
+    s01 + s23 + tail
+}
+
+/// The four partial sums of [`dot`] over a multiple of four, reduced to
+/// `(s_0 + s_1, s_2 + s_3)`. On x86_64, two SSE2 registers hold the lanes
+/// (SSE2 is part of the x86_64 baseline; no FMA, so the rounding is that of
+/// the scalar code): LLVM's own vectorisation of the scalar loop shuffles
+/// lanes and takes twice the instructions.
+#[cfg(target_arch = "x86_64")]
+#[inline]
+fn lanes(a: &[f64], b: &[f64]) -> (f64, f64) {
+    use std::arch::x86_64::{
+        _mm_add_pd, _mm_cvtsd_f64, _mm_loadu_pd, _mm_mul_pd, _mm_setzero_pd, _mm_unpackhi_pd,
+    };
+    // SAFETY: SSE2 is part of the x86_64 baseline, so the intrinsics are
+    // available on every x86_64 host; every load reads four elements of a
+    // four-element chunk (unaligned loads).
+    unsafe {
+        let mut s01 = _mm_setzero_pd();
+        let mut s23 = _mm_setzero_pd();
+        for (x, y) in a.chunks_exact(4).zip(b.chunks_exact(4)) {
+            let (x, y) = (x.as_ptr(), y.as_ptr());
+            s01 = _mm_add_pd(s01, _mm_mul_pd(_mm_loadu_pd(x), _mm_loadu_pd(y)));
+            s23 = _mm_add_pd(
+                s23,
+                _mm_mul_pd(_mm_loadu_pd(x.add(2)), _mm_loadu_pd(y.add(2))),
+            );
+        }
+        let sum = |v| _mm_cvtsd_f64(v) + _mm_cvtsd_f64(_mm_unpackhi_pd(v, v));
+        (sum(s01), sum(s23))
+    }
+}
+
+/// Portable [`lanes`].
+#[cfg(not(target_arch = "x86_64"))]
+#[inline]
+fn lanes(a: &[f64], b: &[f64]) -> (f64, f64) {
     let mut s = [0.0; 4];
-    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
-    let (ra, rb) = (ca.remainder(), cb.remainder());
-    for (x, y) in ca.zip(cb) {
+    for (x, y) in a.chunks_exact(4).zip(b.chunks_exact(4)) {
         for j in 0..4 {
             s[j] += x[j] * y[j];
         }
     }
-    let mut tail = 0.0;
-    for (x, y) in ra.iter().zip(rb) {
-        tail += x * y;
-    }
-    (s[0] + s[1]) + (s[2] + s[3]) + tail
+    (s[0] + s[1], s[2] + s[3])
 }
 
 /// Signals in normalised units, time-major: `u[k * N_u + c]`, `y[k * N_y + c]`.
@@ -232,6 +272,12 @@ impl Narx {
             let row = self.hidden_row(i);
             *hi = act.apply(row[r] + dot(&row[..r], &x[..r]));
         }
+        self.output_layer(h, y);
+    }
+
+    /// The linear output layer `y = W2 h + b2`.
+    #[inline]
+    pub fn output_layer(&self, h: &[f64], y: &mut [f64]) {
         let n = self.arch.hidden;
         for (m, ym) in y.iter_mut().enumerate() {
             let row = self.output_row(m);
@@ -306,6 +352,22 @@ impl Narx {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn dot_has_the_four_lane_rounding_on_every_target() {
+        for n in [0, 1, 3, 4, 7, 36, 41] {
+            let a: Vec<f64> = (0..n).map(|i| (i as f64 * 0.37).sin() * 1e3).collect();
+            let b: Vec<f64> = (0..n).map(|i| (i as f64 * 1.3).cos() / 7.0).collect();
+            let mut s = [0.0; 4];
+            let body = n - n % 4;
+            for i in 0..body {
+                s[i % 4] += a[i] * b[i];
+            }
+            let tail: f64 = (body..n).fold(0.0, |t, i| t + a[i] * b[i]);
+            let want = (s[0] + s[1]) + (s[2] + s[3]) + tail;
+            assert_eq!(dot(&a, &b).to_bits(), want.to_bits(), "n = {n}");
+        }
+    }
 
     #[test]
     fn parameter_count_matches_thesis_eq_5_1() {
