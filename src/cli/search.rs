@@ -13,13 +13,8 @@ use wishbone::narx::train::Algorithm;
 
 #[derive(Args, Debug, Clone)]
 pub struct SearchArgs {
-    #[arg(long, default_value = "target/data")]
-    pub data: PathBuf,
-    /// Output vector: `a_wc`, `F_lcas`, `v_wc`.
-    #[arg(long)]
-    pub output: String,
-    #[arg(long, default_value = "racetrack", value_delimiter = ',')]
-    pub files: Vec<String>,
+    #[command(flatten)]
+    pub data: super::DataArgs,
     /// Hidden sizes N, comma separated.
     #[arg(long, default_value = "5", value_delimiter = ',')]
     pub hidden: Vec<usize>,
@@ -42,8 +37,6 @@ pub struct SearchArgs {
     pub epochs_cl: usize,
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
-    #[arg(long = "with-s-rack")]
-    pub with_s_rack: bool,
     /// Time limit per training phase and restart [s].
     #[arg(long = "time-limit")]
     pub time_limit: Option<f64>,
@@ -51,18 +44,10 @@ pub struct SearchArgs {
     /// `.jsonl`.
     #[arg(long, default_value = "target/search/search.md")]
     pub out: PathBuf,
-    #[arg(long)]
-    pub threads: Option<usize>,
 }
 
 pub fn run(args: SearchArgs) -> anyhow::Result<()> {
-    let (data, _) = super::training_data(
-        args.threads,
-        &args.data,
-        &args.files,
-        args.with_s_rack,
-        &args.output,
-    )?;
+    let (data, _) = args.data.load()?;
     let grid = Grid {
         hidden: args.hidden.clone(),
         n_u: args.n_u.clone(),
@@ -107,31 +92,7 @@ pub fn run(args: SearchArgs) -> anyhow::Result<()> {
     let cached = search::read_cache(&cache)?;
     let skipped = points
         .iter()
-        .filter(|p| {
-            cached.iter().any(|r| {
-                (
-                    r.hidden,
-                    r.n_u,
-                    r.n_y,
-                    r.activation,
-                    r.algorithm,
-                    r.restarts,
-                    r.epochs_ol,
-                    r.epochs_cl,
-                    r.seed,
-                ) == (
-                    p.hidden,
-                    p.n_u,
-                    p.n_y,
-                    p.activation,
-                    p.algorithm,
-                    p.restarts,
-                    p.epochs_ol,
-                    p.epochs_cl,
-                    p.seed,
-                )
-            })
-        })
+        .filter(|p| cached.iter().any(|r| r.matches(p)))
         .count();
     bar.inc(per_point * skipped as u64);
     eprintln!(

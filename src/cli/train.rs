@@ -14,15 +14,8 @@ use wishbone::narx::weights::{DataFile, TrainingRecord, WeightsFile};
 
 #[derive(Args, Debug, Clone)]
 pub struct TrainArgs {
-    /// Directory with `<name>.csv` and `<name>.targets.csv`.
-    #[arg(long, default_value = "target/data")]
-    pub data: PathBuf,
-    /// Output vector: `a_wc`, `F_lcas`, `v_wc` (its `_x`, `_y`, `_z` columns).
-    #[arg(long)]
-    pub output: String,
-    /// Maneuver names to train on, comma separated.
-    #[arg(long, default_value = "racetrack", value_delimiter = ',')]
-    pub files: Vec<String>,
+    #[command(flatten)]
+    pub data: super::DataArgs,
     /// Hidden nodes N.
     #[arg(long, default_value_t = 5)]
     pub hidden: usize,
@@ -32,21 +25,25 @@ pub struct TrainArgs {
     /// Largest feedback delay n_y (taps 1..=n_y).
     #[arg(long = "n-y", default_value_t = 4)]
     pub n_y: usize,
+    /// Hidden-layer transfer function: logsig or tansig.
     #[arg(long, default_value = "logsig")]
     pub activation: Activation,
+    /// trainbr (Bayesian regularisation) or trainlm (validation stop).
     #[arg(long, default_value = "trainbr")]
     pub algorithm: Algorithm,
+    /// Restarts from new Nguyen-Widrow weights (thesis: 50); the best
+    /// closed-loop test performance is kept.
     #[arg(long, default_value_t = 50)]
     pub restarts: usize,
+    /// Open-loop epochs per restart.
     #[arg(long = "epochs-ol", default_value_t = 100)]
     pub epochs_ol: usize,
+    /// Closed-loop epochs per restart.
     #[arg(long = "epochs-cl", default_value_t = 100)]
     pub epochs_cl: usize,
+    /// Seed of the initial weights; the same seed gives the same weights.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
-    /// Add the steering-rack travel as a seventh input.
-    #[arg(long = "with-s-rack")]
-    pub with_s_rack: bool,
     /// Time limit per training phase and restart [s].
     #[arg(long = "time-limit")]
     pub time_limit: Option<f64>,
@@ -61,19 +58,11 @@ pub struct TrainArgs {
     /// Markdown summary to write (default: the weights path with `.md`).
     #[arg(long)]
     pub summary: Option<PathBuf>,
-    /// Worker threads (default: all cores). Results do not depend on it.
-    #[arg(long)]
-    pub threads: Option<usize>,
 }
 
 pub fn run(args: TrainArgs) -> anyhow::Result<()> {
-    let (data, files) = super::training_data(
-        args.threads,
-        &args.data,
-        &args.files,
-        args.with_s_rack,
-        &args.output,
-    )?;
+    let (data, files) = args.data.load()?;
+    let output = &args.data.output;
     let opts = ProcedureOptions {
         hidden: args.hidden,
         n_u: args.n_u,
@@ -89,7 +78,7 @@ pub fn run(args: TrainArgs) -> anyhow::Result<()> {
     };
     eprintln!(
         "training {} ({} samples, {} inputs -> {} outputs), N = {}, n_u = {}, n_y = {}, {} restarts",
-        args.output,
+        output,
         data.len(),
         data.input_names.len(),
         data.output_names.len(),
@@ -127,7 +116,7 @@ pub fn run(args: TrainArgs) -> anyhow::Result<()> {
     let out = args
         .out
         .clone()
-        .unwrap_or_else(|| PathBuf::from(format!("weights/{}.json", args.output)));
+        .unwrap_or_else(|| PathBuf::from(format!("weights/{output}.json")));
     let data_files = files
         .iter()
         .map(|p| DataFile::hash(p))

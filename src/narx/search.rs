@@ -72,7 +72,9 @@ pub struct SearchRow {
 }
 
 impl SearchRow {
-    fn matches(&self, o: &ProcedureOptions) -> bool {
+    /// Whether this cached row is the result of training with `o` (the
+    /// resume key).
+    pub fn matches(&self, o: &ProcedureOptions) -> bool {
         (
             self.hidden,
             self.n_u,
