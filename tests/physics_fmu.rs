@@ -323,3 +323,47 @@ fn corrupt_resource_is_a_resource_error_naming_the_field() {
         other => panic!("{other:?}"),
     }
 }
+
+/// The declared `dependencies` are honest at a communication point: an
+/// output that does not list an input keeps its value when only that input
+/// changes (what Simulink's algebraic-loop analysis relies on), and a_wc,
+/// which lists the loads, follows them at once. FMI 2.0 lets a
+/// Co-Simulation output have direct feedthrough (ModelStructure applies to
+/// both interfaces; Reference-FMUs' Feedthrough does the same), so a_wc read
+/// between fmi2SetReal and fmi2DoStep is the acceleration under the loads
+/// just set.
+#[test]
+fn outputs_change_with_an_input_only_where_their_dependencies_say() {
+    let mut m = instance();
+    set_inputs(&mut m, 0.0);
+    m.initialize().unwrap();
+    for k in 1..=50 {
+        set_inputs(&mut m, k as f64 * STEP);
+        m.step().unwrap();
+    }
+    let outputs: Vec<&Variable> = PhysicsFmu::VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .collect();
+    let inputs: Vec<&Variable> = PhysicsFmu::VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Input)
+        .collect();
+    for input in &inputs {
+        let mut moved = m.clone();
+        let before = get(&moved, input.name);
+        moved.set_real(input.vr, before + 50.0 * (1e-3 + before.abs())).unwrap();
+        for out in &outputs {
+            let deps = out.dependencies.expect("outputs list dependencies");
+            let (a, b) = (get(&m, out.name), get(&moved, out.name));
+            if !deps.contains(&input.name) {
+                assert_eq!(a, b, "{} changed with {}", out.name, input.name);
+            }
+        }
+    }
+    let mut pushed = m.clone();
+    let fz = get(&pushed, "F_wc_z");
+    pushed.set_real(vr("F_wc_z"), fz + 200.0).unwrap();
+    let da = get(&pushed, "a_wc_z") - get(&m, "a_wc_z");
+    assert!(da > 1.0, "200 N more upward load: a_wc_z rises by {da} m/s2");
+}
