@@ -1,8 +1,9 @@
-//! One 1 ms HIL cycle of each shipped FMU through the FMI 2.0 C entry
-//! points (`wishbone::fmi::api`, which the exported `fmi2*` symbols call
-//! one to one): `fmi2SetReal` (7 hub inputs) + `fmi2DoStep(1 ms)` +
-//! `fmi2GetReal` (a_wc, F_lcas, v_wc), WishboneNarx and WishbonePhysics in
-//! one run, and their ratio.
+//! One 1 ms HIL cycle of each FMU through the FMI 2.0 C entry points
+//! (`wishbone::fmi::api`, which the exported `fmi2*` symbols call one to
+//! one): `fmi2SetReal` (the inputs) + `fmi2DoStep(1 ms)` + `fmi2GetReal`
+//! (the outputs), for WishboneNarx and WishbonePhysics in one run, their
+//! ratio, and the test fixture `Lag` (six first-order lags, a few
+//! multiply-adds), whose cycle is the FMI layer's own cost.
 
 use std::ffi::{c_void, CString};
 use std::hint::black_box;
@@ -18,6 +19,7 @@ use wishbone::fmi::ffi::{
 use wishbone::fmi::model::Model;
 use wishbone::narx::fmu::NarxFmu;
 use wishbone::physics::fmu::PhysicsFmu;
+use wishbone_fixture_fmu::Lag;
 
 /// `resources/` as the packager lays it out.
 fn resources<M: Model>() -> PathBuf {
@@ -91,60 +93,85 @@ fn hub_loads(k: u64) -> [f64; 7] {
 /// (the sines would otherwise be a quarter of the NARX cycle).
 const TABLE: usize = 6283;
 
-/// One cycle at tick `k`; panics if the FMU refused it.
-fn cycle<M: Model>(c: Fmi2Component, table: &[[f64; 7]], k: u64, y: &mut [f64; 9]) {
-    const U_VR: [u32; 7] = [0, 1, 2, 3, 4, 5, 6];
-    const Y_VR: [u32; 9] = [7, 8, 9, 10, 11, 12, 13, 14, 15];
-    let u = &table[k as usize % TABLE];
-    // SAFETY: our live instance and arrays of the stated lengths.
-    unsafe {
-        let s1 = api::set_real::<M>(c, U_VR.as_ptr(), 7, black_box(u.as_ptr()));
-        let s2 = api::do_step::<M>(c, k as f64 * 1e-3, 1e-3, FMI2_TRUE);
-        let s3 = api::get_real::<M>(c, Y_VR.as_ptr(), 9, y.as_mut_ptr());
-        assert!(s1 == Status::Ok && s2 == Status::Ok && s3 == Status::Ok);
-    }
-    black_box(y);
+/// A started instance and the value references one cycle sets and reads.
+struct Rig<M: Model> {
+    c: Fmi2Component,
+    u_vr: &'static [u32],
+    y_vr: &'static [u32],
+    k: u64,
+    model: std::marker::PhantomData<M>,
 }
 
-fn per_step<M: Model>(c: Fmi2Component, table: &[[f64; 7]], k: &mut u64, steps: u64) -> f64 {
-    let mut y = [0.0; 9];
-    let t = Instant::now();
-    for _ in 0..steps {
-        cycle::<M>(c, table, *k, &mut y);
-        *k += 1;
+impl<M: Model> Rig<M> {
+    fn new(u_vr: &'static [u32], y_vr: &'static [u32]) -> Self {
+        Rig {
+            c: started::<M>(),
+            u_vr,
+            y_vr,
+            k: 0,
+            model: std::marker::PhantomData,
+        }
     }
-    t.elapsed().as_secs_f64() / steps as f64
+
+    /// One cycle on the next table row; panics if the FMU refused it.
+    fn cycle(&mut self, table: &[[f64; 7]], y: &mut [f64; 9]) {
+        let u = &table[self.k as usize % TABLE];
+        let (nu, ny) = (self.u_vr.len(), self.y_vr.len());
+        // SAFETY: our live instance and arrays of the stated lengths.
+        unsafe {
+            let s1 = api::set_real::<M>(self.c, self.u_vr.as_ptr(), nu, black_box(u.as_ptr()));
+            let s2 = api::do_step::<M>(self.c, self.k as f64 * 1e-3, 1e-3, FMI2_TRUE);
+            let s3 = api::get_real::<M>(self.c, self.y_vr.as_ptr(), ny, y.as_mut_ptr());
+            assert!(s1 == Status::Ok && s2 == Status::Ok && s3 == Status::Ok);
+        }
+        self.k += 1;
+        black_box(y);
+    }
+
+    /// Mean wall time of `steps` cycles [s].
+    fn per_step(&mut self, table: &[[f64; 7]], steps: u64) -> f64 {
+        let mut y = [0.0; 9];
+        let t = Instant::now();
+        for _ in 0..steps {
+            self.cycle(table, &mut y);
+        }
+        t.elapsed().as_secs_f64() / steps as f64
+    }
+
+    fn bench(&mut self, c: &mut Criterion, table: &[[f64; 7]]) {
+        let name = format!(
+            "{}: fmi2SetReal({}) + fmi2DoStep(1 ms) + fmi2GetReal({})",
+            M::MODEL_IDENTIFIER,
+            self.u_vr.len(),
+            self.y_vr.len()
+        );
+        let mut y = [0.0; 9];
+        c.bench_function(&name, |b| b.iter(|| self.cycle(table, &mut y)));
+    }
+}
+
+impl<M: Model> Drop for Rig<M> {
+    fn drop(&mut self) {
+        // SAFETY: our live instance, freed once.
+        unsafe { api::free_instance::<M>(self.c) };
+    }
 }
 
 fn steps(c: &mut Criterion) {
+    const HUB_U: [u32; 7] = [0, 1, 2, 3, 4, 5, 6];
+    const HUB_Y: [u32; 9] = [7, 8, 9, 10, 11, 12, 13, 14, 15];
     let table: Vec<[f64; 7]> = (0..TABLE as u64).map(hub_loads).collect();
-    let narx = started::<NarxFmu>();
-    let physics = started::<PhysicsFmu>();
-    let (mut kn, mut kp) = (0u64, 0u64);
-    let mut y = [0.0; 9];
-    c.bench_function(
-        "WishboneNarx: fmi2SetReal(7) + fmi2DoStep(1 ms) + fmi2GetReal(9)",
-        |b| {
-            b.iter(|| {
-                cycle::<NarxFmu>(narx, &table, kn, &mut y);
-                kn += 1;
-            })
-        },
-    );
-    c.bench_function(
-        "WishbonePhysics: fmi2SetReal(7) + fmi2DoStep(1 ms) + fmi2GetReal(9)",
-        |b| {
-            b.iter(|| {
-                cycle::<PhysicsFmu>(physics, &table, kp, &mut y);
-                kp += 1;
-            })
-        },
-    );
+    let mut narx = Rig::<NarxFmu>::new(&HUB_U, &HUB_Y);
+    let mut physics = Rig::<PhysicsFmu>::new(&HUB_U, &HUB_Y);
+    let mut layer = Rig::<Lag>::new(&[0, 1, 2, 3, 4, 5], &[6, 7, 8, 9, 10, 11]);
+    narx.bench(c, &table);
+    physics.bench(c, &table);
+    layer.bench(c, &table);
     // The ratio from interleaved runs of equal length, so both see the same machine load.
     let (mut tn, mut tp) = (0.0, 0.0);
     for _ in 0..5 {
-        tn += per_step::<NarxFmu>(narx, &table, &mut kn, 20_000);
-        tp += per_step::<PhysicsFmu>(physics, &table, &mut kp, 2_000);
+        tn += narx.per_step(&table, 20_000);
+        tp += physics.per_step(&table, 2_000);
     }
     println!(
         "one 1 ms cycle: WishboneNarx {:.0} ns, WishbonePhysics {:.0} ns, physics / NARX = {:.1}",
@@ -152,11 +179,6 @@ fn steps(c: &mut Criterion) {
         tp / 5.0 * 1e9,
         tp / tn
     );
-    // SAFETY: our live instances, freed once.
-    unsafe {
-        api::free_instance::<NarxFmu>(narx);
-        api::free_instance::<PhysicsFmu>(physics);
-    }
 }
 
 criterion_group!(benches, steps);

@@ -1,13 +1,13 @@
 //! The `Model` impl of WishboneNarx with the shipped weights, called
 //! directly: equilibrium start, the same outputs as the library's
-//! closed-loop simulation less its fixed point, v_wc as the washed-out
-//! trapezoid of a_wc, the envelope
-//! monitor, FMU state round trip, and bad weights files refused by name.
+//! closed-loop simulation (a_wc and v_wc less their fixed point), the
+//! envelope monitor, FMU state round trip, and bad weights files refused by
+//! name.
 
 use std::path::{Path, PathBuf};
 
 use wishbone::fmi::model::{Model, ModelError, Warning};
-use wishbone::narx::fmu::{NarxFmu, V_WC_WASHOUT};
+use wishbone::narx::fmu::NarxFmu;
 use wishbone::narx::weights::load_model;
 
 const STATIC_F_WC_Z: f64 = 691.6;
@@ -42,6 +42,7 @@ fn shipped() -> PathBuf {
         &[
             ("a_wc.json", read("a_wc.json")),
             ("F_lcas.json", read("F_lcas.json")),
+            ("v_wc.json", read("v_wc.json")),
         ],
     )
 }
@@ -99,86 +100,85 @@ fn held_static_load_is_an_equilibrium_from_t0() {
     }
     // The static strut force of PHYSICS.md (864.3 N) within 3 %: the racetrack
     // never holds the design load still, so this fixed point is extrapolated
-    // (2.2 % with the shipped weights). At rest a_wc is zero by construction.
-    // Zero to rounding: the tracker sums the weights over the delays, the
-    // network adds tap by tap (2e-12 m/s2 seen).
+    // (2.2 % with the shipped weights). At rest a_wc and v_wc are zero by
+    // construction, to rounding: the tracker sums the weights over the
+    // delays, the network adds tap by tap (2e-12 m/s2 seen).
     assert!(
-        y[..3].iter().all(|a| a.abs() < 1e-10),
-        "at rest: a_wc = 0: {y:?}"
+        y[..3].iter().chain(&y[6..]).all(|a| a.abs() < 1e-10),
+        "at rest: a_wc = v_wc = 0: {y:?}"
     );
     let f = (y[3] * y[3] + y[4] * y[4] + y[5] * y[5]).sqrt();
     assert!(
         (f - 864.3).abs() < 0.03 * 864.3,
         "|F_lcas| = {f} N at static load"
     );
-    assert!(y[6..].iter().all(|v| v.abs() < 1e-12), "at rest: v_wc = 0");
 }
 
 #[test]
-fn outputs_equal_the_library_closed_loop_less_its_rest_and_v_wc_integrates_a_wc() {
-    let a_wc = load_model(&weights("a_wc.json")).unwrap();
-    let f_lcas = load_model(&weights("F_lcas.json")).unwrap();
+fn outputs_equal_the_library_closed_loop_and_rates_less_their_rest() {
     let steps = 3000;
-    let gather = |names: &[String], k: usize| -> Vec<f64> {
-        names
-            .iter()
-            .map(|n| {
-                load(k)[wishbone::interface::HUB_INPUT_NAMES
-                    .iter()
-                    .position(|h| h == n)
-                    .unwrap()]
-            })
-            .collect()
-    };
-    let ua: Vec<f64> = (0..steps)
-        .flat_map(|k| gather(&a_wc.input_names, k))
-        .collect();
-    let uf: Vec<f64> = (0..steps)
-        .flat_map(|k| gather(&f_lcas.input_names, k))
-        .collect();
-    let ya = a_wc.simulate_from_equilibrium(&ua).unwrap();
-    // The network's own fixed point for each sample's input, solved fully.
-    let na = a_wc.input_names.len();
-    let mut rest_solver = a_wc.closed_loop();
-    let rest: Vec<f64> = ua
-        .chunks_exact(na)
-        .flat_map(|u| {
-            rest_solver.reset_at_equilibrium(u).unwrap();
-            let mut y = [0.0; 3];
-            rest_solver.last_output(&mut y);
+    // (resource, first output index, zero at rest): a_wc, F_lcas, v_wc.
+    let nets = [
+        ("a_wc.json", 0, true),
+        ("F_lcas.json", 3, false),
+        ("v_wc.json", 6, true),
+    ];
+    let want: Vec<Vec<f64>> = nets
+        .iter()
+        .map(|&(file, _, zero_at_rest)| {
+            let model = load_model(&weights(file)).unwrap();
+            let u: Vec<f64> = (0..steps)
+                .flat_map(|k| {
+                    model.input_names.iter().map(move |n| {
+                        load(k)[wishbone::interface::HUB_INPUT_NAMES
+                            .iter()
+                            .position(|h| h == n)
+                            .unwrap()]
+                    })
+                })
+                .collect();
+            let mut y = model.simulate_from_equilibrium(&u).unwrap();
+            if zero_at_rest {
+                // The network's own fixed point for each sample's input,
+                // solved fully.
+                let mut solver = model.closed_loop();
+                for (u, y) in u
+                    .chunks_exact(model.input_names.len())
+                    .zip(y.chunks_exact_mut(3))
+                {
+                    solver.reset_at_equilibrium(u).unwrap();
+                    let mut rest = [0.0; 3];
+                    solver.last_output(&mut rest);
+                    y.iter_mut().zip(rest).for_each(|(y, r)| *y -= r);
+                }
+            }
             y
         })
         .collect();
-    let yf = f_lcas.simulate_from_equilibrium(&uf).unwrap();
 
     let mut fmu = NarxFmu::instantiate(&shipped()).unwrap();
     set_inputs(&mut fmu, &load(0));
     fmu.initialize().unwrap();
-    let mut v = [0.0; 3];
-    let mut a_prev = [
-        fmu.get_real(7).unwrap(),
-        fmu.get_real(8).unwrap(),
-        fmu.get_real(9).unwrap(),
-    ];
     for k in 0..steps {
         set_inputs(&mut fmu, &load(k));
         fmu.step().unwrap();
         let y = outputs(&fmu);
-        for c in 0..3 {
-            let want = ya[3 * k + c] - rest[3 * k + c];
-            // One Newton step per sample follows the fixed point with a
-            // second-order error: 1.2e-6 m/s2 at most on this input.
-            assert!(
-                (y[c] - want).abs() < 5e-6,
-                "a_wc_{c} at step {k}: {} vs {want}",
-                y[c]
-            );
-        }
-        assert_eq!(&y[3..6], &yf[3 * k..3 * k + 3], "F_lcas at step {k}");
-        for c in 0..3 {
-            v[c] += 0.5e-3 * (a_prev[c] + y[c]) - 1e-3 / V_WC_WASHOUT * v[c];
-            a_prev[c] = y[c];
-            assert!((y[6 + c] - v[c]).abs() <= 1e-12 * (1.0 + v[c].abs()));
+        for (&(file, o, zero_at_rest), want) in nets.iter().zip(&want) {
+            let (got, want) = (&y[o..o + 3], &want[3 * k..3 * k + 3]);
+            if zero_at_rest {
+                // One Newton step per sample follows the fixed point with a
+                // second-order error: 1.2e-6 m/s2 at most for a_wc here.
+                for c in 0..3 {
+                    assert!(
+                        (got[c] - want[c]).abs() < 5e-6,
+                        "{file} output {c} at step {k}: {} vs {}",
+                        got[c],
+                        want[c]
+                    );
+                }
+            } else {
+                assert_eq!(got, want, "{file} at step {k}");
+            }
         }
     }
 }

@@ -1,14 +1,18 @@
 //! The weights in `weights/` cannot go stale: the training data are regenerated
 //! from scratch (maneuver generator + physics reference, the seed the weights
 //! record), must hash to the files the networks were trained on, and the
-//! recorded closed-loop test metrics must come out again.
+//! recorded closed-loop test metrics must come out again. The networks the
+//! FMU ships must pass the step-settling check.
 
 use std::path::{Path, PathBuf};
 
+use wishbone::fmi::model::Model;
 use wishbone::maneuvers::{self, DEFAULT_SEED};
 use wishbone::narx::dataset;
 use wishbone::narx::division::divideblock;
+use wishbone::narx::fmu::NarxFmu;
 use wishbone::narx::metrics::Metrics;
+use wishbone::narx::settling;
 use wishbone::narx::weights::{DataFile, WeightsFile};
 use wishbone::physics::reference;
 
@@ -98,5 +102,40 @@ fn shipped_weights_reproduce_their_recorded_metrics_on_regenerated_data() {
         for (a, b) in m.nmae.iter().zip(&report.nmae) {
             assert!(close(*a, *b), "{name}: component nMAE {a} vs recorded {b}");
         }
+        // The step-settling check on the training block, as the procedure
+        // ran it (files from before the check record none).
+        if let Some(recorded) = report.settling {
+            let train_u = &data.u
+                [d.train.start * model.input_names.len()..d.train.end * model.input_names.len()];
+            let again = settling::check(&model, train_u);
+            assert_eq!(again.unsettled, recorded.unsettled, "{name}: settling");
+            assert!(
+                close(again.worst_swing, recorded.worst_swing),
+                "{name}: swing"
+            );
+        }
+    }
+}
+
+/// Every network the FMU ships comes to rest after steps between its
+/// training inputs: no spurious limit cycle where the test block cannot
+/// show one (`narx::settling`).
+#[test]
+fn shipped_networks_settle_after_input_steps() {
+    let dir = regenerated_racetrack();
+    for resource in NarxFmu::RESOURCES {
+        let path = root().join(resource.source);
+        let model = WeightsFile::load(&path).unwrap().to_model(&path).unwrap();
+        let (data, _) = dataset::load(
+            &dir,
+            &["racetrack".into()],
+            &model.input_names,
+            &model.output_names,
+        )
+        .unwrap();
+        let nu = model.input_names.len();
+        let d = divideblock(data.len(), model.net.arch.max_delay(), (0.7, 0.15, 0.15));
+        let check = settling::check(&model, &data.u[d.train.start * nu..d.train.end * nu]);
+        assert!(check.settled(), "{}: {check:?}", resource.source);
     }
 }

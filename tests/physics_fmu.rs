@@ -352,7 +352,9 @@ fn outputs_change_with_an_input_only_where_their_dependencies_say() {
     for input in &inputs {
         let mut moved = m.clone();
         let before = get(&moved, input.name);
-        moved.set_real(input.vr, before + 50.0 * (1e-3 + before.abs())).unwrap();
+        moved
+            .set_real(input.vr, before + 50.0 * (1e-3 + before.abs()))
+            .unwrap();
         for out in &outputs {
             let deps = out.dependencies.expect("outputs list dependencies");
             let (a, b) = (get(&m, out.name), get(&moved, out.name));
@@ -365,5 +367,8 @@ fn outputs_change_with_an_input_only_where_their_dependencies_say() {
     let fz = get(&pushed, "F_wc_z");
     pushed.set_real(vr("F_wc_z"), fz + 200.0).unwrap();
     let da = get(&pushed, "a_wc_z") - get(&m, "a_wc_z");
-    assert!(da > 1.0, "200 N more upward load: a_wc_z rises by {da} m/s2");
+    assert!(
+        da > 1.0,
+        "200 N more upward load: a_wc_z rises by {da} m/s2"
+    );
 }

@@ -2,11 +2,12 @@
 //! (the generic FMI layer in `fmi/` wraps it into Co-Simulation and Model
 //! Exchange as a sampled system).
 //!
-//! Two networks run side by side, one per output vector as in the thesis:
-//! `a_wc.json` (wheel-centre acceleration) and `F_lcas.json` (strut force on
-//! the LCA), both loaded from `resources/` and validated at instantiation.
-//! Each weights file names the inputs it uses, so a network trained with
-//! `s_rack` as a seventh input runs in the same FMU.
+//! Three networks run side by side, one per output vector as in the
+//! thesis: `a_wc.json` (wheel-centre acceleration), `F_lcas.json` (strut
+//! force on the LCA) and `v_wc.json` (wheel-centre velocity), all loaded
+//! from `resources/` and validated at instantiation. Each weights file names
+//! the inputs it uses, so a network trained with `s_rack` as a seventh
+//! input runs in the same FMU.
 //!
 //! One [`Model::step`] is one sample: the inputs set before `fmi2DoStep` are
 //! the network's u(k), and the outputs after it are y(k), the physics
@@ -15,16 +16,17 @@
 //!
 //! - Delay states start at the closed loop's own equilibrium for the inputs
 //!   at `fmi2ExitInitializationMode`, so the outputs are right from t = 0.
-//! - a_wc is the network's output less the network's own fixed point for
-//!   the current input. A chassis-fixed suspension under constant loads
-//!   comes to rest, so the true a_wc is zero at every equilibrium; a
-//!   network's small steady-state error, which a maneuver with little wheel
-//!   motion (straight-line acceleration, braking) turns into a large nMAE and
-//!   v_wc into a ramp, is removed while its dynamics stay. The fixed point is
-//!   followed by one warm-started Newton step per sample.
-//! - v_wc is the trapezoidal integral of a_wc from rest, the only velocity
-//!   information the thesis' networks carry, through a washout
-//!   ([`V_WC_WASHOUT`]) so that integrated errors do not ramp up.
+//! - a_wc and v_wc are the network's output less the network's own fixed
+//!   point for the current input. A chassis-fixed suspension under constant
+//!   loads comes to rest, so the true a_wc and v_wc are zero at every
+//!   equilibrium; a network's small steady-state error, which a maneuver
+//!   with little wheel motion (straight-line acceleration, braking) turns
+//!   into a large nMAE, is removed while its dynamics stay. The fixed point
+//!   is followed by one warm-started Newton step per sample.
+//! - v_wc comes from its own network: integrating a_wc, the thesis' route,
+//!   integrates the a_wc network's errors too (nMAE 0.10 to 0.35 on the
+//!   test maneuvers even through a washout, against 0.008 to 0.046 with the
+//!   network; `weights/REPORT.md`).
 //! - `in_envelope` is false while any input lies outside the range the
 //!   networks saw in training; each excursion logs one warning.
 
@@ -38,8 +40,8 @@ use crate::fmi::model::{
 };
 use crate::interface::{HUB_INPUTS, HUB_INPUT_NAMES, SHARED_UNITS};
 
-/// The two networks, in the order of [`NarxFmu::nets`].
-const NETWORKS: [Network; 2] = [
+/// The networks, in the order of [`NarxFmu::nets`].
+const NETWORKS: [Network; 3] = [
     Network {
         file: "a_wc.json",
         // The 7-input network (hub loads + s_rack): it sees the steering that
@@ -48,12 +50,21 @@ const NETWORKS: [Network; 2] = [
         source: "weights/a_wc_s_rack.json",
         outputs: ["a_wc_x", "a_wc_y", "a_wc_z"],
         vr0: VR_A_WC,
+        zero_at_rest: true,
     },
     Network {
         file: "F_lcas.json",
         source: "weights/F_lcas.json",
         outputs: ["F_lcas_x", "F_lcas_y", "F_lcas_z"],
         vr0: VR_F_LCAS,
+        zero_at_rest: false,
+    },
+    Network {
+        file: "v_wc.json",
+        source: "weights/v_wc.json",
+        outputs: ["v_wc_x", "v_wc_y", "v_wc_z"],
+        vr0: VR_V_WC,
+        zero_at_rest: true,
     },
 ];
 
@@ -63,6 +74,10 @@ struct Network {
     source: &'static str,
     outputs: [&'static str; 3],
     vr0: u32,
+    /// The physics output is zero at every equilibrium (a rate of the
+    /// chassis-fixed suspension), so the network's own fixed point for the
+    /// current input is subtracted.
+    zero_at_rest: bool,
 }
 
 const N_INPUTS: usize = HUB_INPUTS.len();
@@ -94,9 +109,9 @@ const VARIABLES: [Variable; 17] = concat(
         discrete("F_lcas_x", VR_F_LCAS, "N", "Force of the spring/damper on the lower control arm, chassis frame x (NARX F_lcas network)"),
         discrete("F_lcas_y", VR_F_LCAS + 1, "N", "Force of the spring/damper on the lower control arm, chassis frame y (NARX F_lcas network)"),
         discrete("F_lcas_z", VR_F_LCAS + 2, "N", "Force of the spring/damper on the lower control arm, chassis frame z (NARX F_lcas network)"),
-        discrete("v_wc_x", VR_V_WC, "m/s", "Velocity of the wheel centre, chassis frame x: trapezoidal integral of a_wc_x from rest, 0.5 s washout"),
-        discrete("v_wc_y", VR_V_WC + 1, "m/s", "Velocity of the wheel centre, chassis frame y: trapezoidal integral of a_wc_y from rest, 0.5 s washout"),
-        discrete("v_wc_z", VR_V_WC + 2, "m/s", "Velocity of the wheel centre, chassis frame z: trapezoidal integral of a_wc_z from rest, 0.5 s washout"),
+        discrete("v_wc_x", VR_V_WC, "m/s", "Velocity of the wheel centre, chassis frame x (NARX v_wc network)"),
+        discrete("v_wc_y", VR_V_WC + 1, "m/s", "Velocity of the wheel centre, chassis frame y (NARX v_wc network)"),
+        discrete("v_wc_z", VR_V_WC + 2, "m/s", "Velocity of the wheel centre, chassis frame z (NARX v_wc network)"),
         Variable {
             name: "in_envelope",
             vr: VR_IN_ENVELOPE,
@@ -125,7 +140,9 @@ struct Net {
     max: [f64; N_INPUTS],
     /// Scratch for the network's input vector (no allocation per step).
     u: [f64; N_INPUTS],
-    vr0: u32,
+    /// Where its three outputs sit in [`NarxFmu::outputs`].
+    offset: usize,
+    zero_at_rest: bool,
 }
 
 impl Net {
@@ -159,7 +176,8 @@ impl Net {
             min,
             max,
             u: [0.0; N_INPUTS],
-            vr0: spec.vr0,
+            offset: (spec.vr0 - VR_A_WC) as usize,
+            zero_at_rest: spec.zero_at_rest,
         })
     }
 
@@ -182,7 +200,7 @@ impl Net {
 /// The NARX FMU instance.
 #[derive(Debug, Clone)]
 pub struct NarxFmu {
-    nets: [Net; 2],
+    nets: [Net; 3],
     /// F_wc [N], M_wc [N m] in frame C, s_rack [m].
     inputs: [f64; N_INPUTS],
     /// a_wc [m/s2], F_lcas [N], v_wc [m/s] in value-reference order.
@@ -198,17 +216,13 @@ pub struct NarxFmu {
 /// m/s2 on the load sweep of `tests/narx_fmu.rs`, four orders below the
 /// network's own error) and does not accumulate.
 const REST_NEWTON_STEPS: usize = 1;
-/// [s] time constant of the washout that keeps v_wc from drifting: the
-/// wheel centre's velocity has no mean, the integral of a network's small
-/// errors does. 0.5 s passes wheel motion above about 0.3 Hz.
-pub const V_WC_WASHOUT: f64 = 0.5;
-
 impl NarxFmu {
     /// Load and validate both networks from a `resources/` directory.
     pub fn load(resources: &Path) -> Result<NarxFmu, ModelError> {
         let nets = [
             Net::load(resources, &NETWORKS[0])?,
             Net::load(resources, &NETWORKS[1])?,
+            Net::load(resources, &NETWORKS[2])?,
         ];
         Ok(NarxFmu {
             nets,
@@ -238,10 +252,11 @@ impl Model for NarxFmu {
     const DESCRIPTION: &'static str =
         "Closed-loop NARX surrogate of the front-left double-wishbone \
         suspension (chassis fixed): one network for the wheel-centre acceleration a_wc and one for \
-        the strut force on the lower control arm F_lcas, trained with Bayesian-regularised \
-        Levenberg-Marquardt on the physics model (WishbonePhysics). Sampled at 1 ms; delay states \
-        start at the network equilibrium for the initial inputs; v_wc integrates a_wc. Weights \
-        from resources/a_wc.json and resources/F_lcas.json.";
+        the strut force on the lower control arm F_lcas and one for the wheel-centre velocity v_wc, \
+        trained with Bayesian-regularised Levenberg-Marquardt on the physics model \
+        (WishbonePhysics). Sampled at 1 ms; delay states start at the network equilibrium for the \
+        initial inputs. Weights from resources/a_wc.json, resources/F_lcas.json and \
+        resources/v_wc.json.";
     const KIND: Kind = Kind::Sampled;
     const VARIABLES: &'static [Variable] = &VARIABLES;
     const UNITS: &'static [Unit] = &SHARED_UNITS;
@@ -254,8 +269,13 @@ impl Model for NarxFmu {
             name: NETWORKS[1].file,
             source: NETWORKS[1].source,
         },
+        Resource {
+            name: NETWORKS[2].file,
+            source: NETWORKS[2].source,
+        },
     ];
-    const STATE_VERSION: u32 = 1;
+    /// 2: three networks, each with its tracked fixed point.
+    const STATE_VERSION: u32 = 2;
 
     fn instantiate(resources: &Path) -> Result<Self, ModelError> {
         NarxFmu::load(resources)
@@ -301,47 +321,41 @@ impl Model for NarxFmu {
         let inputs = self.inputs;
         for net in &mut self.nets {
             net.gather(&inputs);
-            let n = net.n_inputs;
             net.closed_loop
-                .reset_at_equilibrium(&net.u[..n])
+                .reset_at_equilibrium(&net.u[..net.n_inputs])
                 .map_err(|e| ModelError::Step(format!("initialization: {e}")))?;
-            let o = (net.vr0 - VR_A_WC) as usize;
-            net.closed_loop.last_output(&mut self.outputs[o..o + 3]);
+            let out = &mut self.outputs[net.offset..net.offset + 3];
+            if net.zero_at_rest {
+                out.fill(0.0);
+            } else {
+                net.closed_loop.last_output(out);
+            }
         }
-        // At rest: a_wc and v_wc are zero.
-        self.outputs[0..3].fill(0.0);
-        self.outputs[6..9].fill(0.0);
         self.update_envelope();
         Ok(())
     }
 
     fn step(&mut self) -> Result<(), ModelError> {
         let inputs = self.inputs;
-        let a_prev = [self.outputs[0], self.outputs[1], self.outputs[2]];
         for net in &mut self.nets {
             net.gather(&inputs);
-            let n = net.n_inputs;
-            let o = (net.vr0 - VR_A_WC) as usize;
-            net.closed_loop
-                .step(&net.u[..n], &mut self.outputs[o..o + 3]);
+            let u = &net.u[..net.n_inputs];
+            let out = &mut self.outputs[net.offset..net.offset + 3];
+            net.closed_loop.step(u, out);
+            if net.zero_at_rest {
+                let mut rest = [0.0; 3];
+                net.closed_loop
+                    .track_equilibrium(u, REST_NEWTON_STEPS, &mut rest);
+                for (y, r) in out.iter_mut().zip(rest) {
+                    *y -= r;
+                }
+            }
         }
-        let a_wc = &mut self.nets[0];
-        let mut rest = [0.0; 3];
-        a_wc.closed_loop
-            .track_equilibrium(&a_wc.u[..a_wc.n_inputs], REST_NEWTON_STEPS, &mut rest);
-        for (a, r) in self.outputs[..3].iter_mut().zip(rest) {
-            *a -= r;
-        }
-        if let Some(i) = self.outputs[..6].iter().position(|v| !v.is_finite()) {
+        if let Some(i) = self.outputs.iter().position(|v| !v.is_finite()) {
             return Err(ModelError::Step(format!(
                 "network output {} is not finite",
                 VARIABLES[N_INPUTS + i].name
             )));
-        }
-        let (a, v) = self.outputs.split_at_mut(6);
-        for ((v, a), a_prev) in v.iter_mut().zip(&a[..3]).zip(a_prev) {
-            let h = Self::SAMPLE_TIME;
-            *v += 0.5 * h * (a_prev + a) - h / V_WC_WASHOUT * *v;
         }
         self.update_envelope();
         Ok(())
@@ -360,12 +374,11 @@ impl Model for NarxFmu {
             let state = net.closed_loop.state();
             put(state.len() as f64);
             state.iter().for_each(|&x| put(x));
+            net.closed_loop
+                .equilibrium_guess()
+                .iter()
+                .for_each(|&x| put(x));
         }
-        self.nets[0]
-            .closed_loop
-            .equilibrium_guess()
-            .iter()
-            .for_each(|&x| put(x));
     }
 
     fn deserialize(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
@@ -395,23 +408,21 @@ impl Model for NarxFmu {
             net.closed_loop
                 .set_state(take(len as usize)?)
                 .map_err(|e| bad(&e))?;
+            let rest = take(3)?;
+            if rest.iter().any(|v| !v.is_finite()) {
+                return Err(bad("non-finite value"));
+            }
+            net.closed_loop.set_equilibrium_guess(rest);
         }
-        let rest: [f64; 3] = take(3)?.try_into().expect("length checked");
         if at != values.len() {
             return Err(bad("trailing bytes"));
         }
-        if inputs
-            .iter()
-            .chain(&outputs)
-            .chain(&rest)
-            .any(|v| !v.is_finite())
-        {
+        if inputs.iter().chain(&outputs).any(|v| !v.is_finite()) {
             return Err(bad("non-finite value"));
         }
         self.inputs = inputs;
         self.outputs = outputs;
         self.in_envelope = in_envelope;
-        next[0].closed_loop.set_equilibrium_guess(&rest);
         self.nets = next;
         self.pending_warning = None;
         Ok(())

@@ -17,6 +17,8 @@
 //!   stepper and its JSON file; [`equilibrium`]: the closed loop's fixed
 //!   point with the inputs held.
 //! - [`search`]: hyperparameter grid search.
+//! - [`settling`]: the step-settling check that screens closed-loop
+//!   networks for spurious limit cycles.
 //! - [`synthetic`]: systems with known equations for validation and benches.
 
 pub mod closed_loop;
@@ -33,6 +35,7 @@ pub mod model;
 pub mod network;
 pub mod procedure;
 pub mod search;
+pub mod settling;
 pub mod synthetic;
 
 pub mod train;

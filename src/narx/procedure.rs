@@ -3,7 +3,9 @@
 //! `max_delay` samples, and for each of `R` restarts: Nguyen–Widrow
 //! initialisation, open-loop training, close the loop and test,
 //! closed-loop training, test; keep the network with the best closed-loop
-//! test MSE.
+//! test MSE among those that pass the step-settling check
+//! ([`super::settling`]: no spurious limit cycle after input steps between
+//! training samples), or the best of all if none does.
 //!
 //! Restarts run in parallel (rayon), open-loop phase first for all of them,
 //! then the closed-loop phase (optionally only for the most promising
@@ -24,6 +26,7 @@ use super::mapminmax::MapMinMax;
 use super::metrics::Metrics;
 use super::model::{Envelope, NarxModel};
 use super::network::{Activation, Architecture, Narx, Series};
+use super::settling::{self, Settling};
 use super::train::{self, Algorithm, Epoch, Loop, Outcome, Stop, TrainOptions, Window};
 
 /// Physical training signals, time-major.
@@ -125,8 +128,13 @@ pub struct RestartSummary {
     /// Closed-loop test overall nMAE of the kept network (physical units).
     pub nmae_test_cl: f64,
     /// True if the closed-loop-trained network was kept (else the
-    /// open-loop one closed-loop tested better).
+    /// open-loop one settled where it did not, or tested better in closed
+    /// loop).
     pub kept_closed_loop: bool,
+    /// Step-settling check of the kept network (absent in files written
+    /// before the check existed).
+    #[serde(default)]
+    pub settling: Option<Settling>,
 }
 
 /// Thesis Table 5-1 for the kept network. MSE in normalised units
@@ -163,12 +171,16 @@ pub struct Report {
     /// Wall time of the whole procedure, all restarts [s].
     pub time_total_s: f64,
     pub train_samples: usize,
+    /// Step-settling check of the kept network (absent in files written
+    /// before the check existed).
+    #[serde(default)]
+    pub settling: Option<Settling>,
 }
 
 impl Report {
     /// Markdown header matching [`Report::markdown_row`].
     pub fn markdown_header() -> &'static str {
-        "| output | N | n_u | n_y | act. | alg. | restarts | MSE test OL | MSE test CL | nMAE per component | overall nMAE | R2 | params total / effective | time OL / CL (best restart) | wall time |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+        "| output | N | n_u | n_y | act. | alg. | restarts | MSE test OL | MSE test CL | nMAE per component | overall nMAE | R2 | params total / effective | settled input steps | time OL / CL (best restart) | wall time |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
     }
 
     pub fn markdown_row(&self) -> String {
@@ -176,8 +188,11 @@ impl Report {
         let eff = self
             .effective_parameters
             .map_or("-".to_string(), |g| format!("{g:.0}"));
+        let settled = self.settling.map_or("-".to_string(), |c| {
+            format!("{} / {}", c.steps - c.unsettled, c.steps)
+        });
         format!(
-            "| {} | {} | {} | {} | {} | {} | {} | {:.3e} | {:.3e} | {} | {:.4} | {:.5} | {} / {} | {:.1} s / {:.1} s | {:.1} s |",
+            "| {} | {} | {} | {} | {} | {} | {} | {:.3e} | {:.3e} | {} | {:.4} | {:.5} | {} / {} | {} | {:.1} s / {:.1} s | {:.1} s |",
             output_group(&self.outputs),
             self.hidden,
             self.n_u,
@@ -192,6 +207,7 @@ impl Report {
             self.r2_overall,
             self.total_parameters,
             eff,
+            settled,
             self.time_ol_s,
             self.time_cl_s,
             self.time_total_s
@@ -357,8 +373,19 @@ pub fn run(
         .map(|r| order[..chosen].contains(&r))
         .collect();
 
+    let model_of = |net: Narx| NarxModel {
+        net,
+        input_names: data.input_names.clone(),
+        output_names: data.output_names.clone(),
+        input_norm: input_norm.clone(),
+        output_norm: output_norm.clone(),
+        input_envelope: Envelope::of(&data.u[d.train.start * nu..d.train.end * nu], nu),
+    };
+    let train_u = &data.u[d.train.start * nu..d.train.end * nu];
+
     // Phase 2: closed-loop training and test; keep whichever of the open-
-    // and closed-loop-trained networks tests better in closed loop.
+    // and closed-loop-trained networks settles, and of those (or of both)
+    // whichever tests better in closed loop.
     let results: Vec<(Narx, RestartSummary)> = opened
         .into_par_iter()
         .enumerate()
@@ -379,7 +406,14 @@ pub fn run(
                     max_epochs: opts.epochs_cl,
                 });
                 let mse_cl = cl_test_mse(&cl_net, &series, &d);
-                if mse_cl <= mse_after_ol {
+                let settled_cl = settling::check(&model_of(cl_net.clone()), train_u).settled();
+                let settled_ol = || settling::check(&model_of(net.clone()), train_u).settled();
+                let keep_cl = if settled_cl {
+                    mse_cl <= mse_after_ol || !settled_ol()
+                } else {
+                    !settled_ol() && mse_cl <= mse_after_ol
+                };
+                if keep_cl {
                     (cl_net, Some(cl), mse_cl, true)
                 } else {
                     (net, Some(cl), mse_after_ol, false)
@@ -394,6 +428,7 @@ pub fn run(
                 (net, None, mse_after_ol, false)
             };
             let nmae_test_cl = test_nmae(&kept, &output_norm, &series, &d);
+            let settling = settling::check(&model_of(kept.clone()), train_u);
             (
                 kept,
                 RestartSummary {
@@ -405,27 +440,28 @@ pub fn run(
                     mse_test_cl: mse_cl,
                     nmae_test_cl,
                     kept_closed_loop: kept_cl,
+                    settling: Some(settling),
                 },
             )
         })
         .collect();
 
+    // Settled networks first, then the closed-loop test error.
+    let unsettled = |s: &RestartSummary| !s.settling.is_some_and(|c| c.settled());
     let best = results
         .iter()
         .enumerate()
         .filter(|(_, (_, s))| s.mse_test_cl.is_finite())
-        .min_by(|a, b| a.1 .1.mse_test_cl.total_cmp(&b.1 .1.mse_test_cl))
+        .min_by(|a, b| {
+            let (a, b) = (&a.1 .1, &b.1 .1);
+            unsettled(a)
+                .cmp(&unsettled(b))
+                .then(a.mse_test_cl.total_cmp(&b.mse_test_cl))
+        })
         .map(|(i, _)| i)
         .ok_or(ProcedureError::AllDiverged)?;
     let (net, summary) = results[best].clone();
-    let model = NarxModel {
-        net,
-        input_names: data.input_names.clone(),
-        output_names: data.output_names.clone(),
-        input_norm,
-        output_norm,
-        input_envelope: Envelope::of(&data.u[d.train.start * nu..d.train.end * nu], nu),
-    };
+    let model = model_of(net);
     let report = report(
         &model,
         data,
@@ -478,5 +514,6 @@ fn report(
         time_cl_s: s.closed_loop.as_ref().map_or(0.0, |c| c.seconds),
         time_total_s: wall,
         train_samples: d.train.len(),
+        settling: s.settling,
     }
 }
