@@ -3,7 +3,7 @@
   fmiVersion="2.0"
   modelName="WishboneNarx"
   guid="{4b059de6-9f8a-44e7-a26c-ebf3694e391e}"
-  description="Closed-loop NARX surrogate of the front-left double-wishbone suspension (chassis fixed): one network for the wheel-centre acceleration a_wc and one for the strut force on the lower control arm F_lcas, trained with Bayesian-regularised Levenberg-Marquardt on the physics model (WishbonePhysics). Sampled at 1 ms; delay states start at the network equilibrium for the initial inputs; v_wc integrates a_wc. Weights from resources/a_wc.json and resources/F_lcas.json."
+  description="Closed-loop NARX surrogate of the front-left double-wishbone suspension (chassis fixed): one network for the wheel-centre acceleration a_wc and one for the strut force on the lower control arm F_lcas and one for the wheel-centre velocity v_wc, trained with Bayesian-regularised Levenberg-Marquardt on the physics model (WishbonePhysics). Sampled at 1 ms; delay states start at the network equilibrium for the initial inputs. Weights from resources/a_wc.json, resources/F_lcas.json and resources/v_wc.json."
   generationTool="Wishbone 0.1.0"
   variableNamingConvention="flat"
   numberOfEventIndicators="0">
@@ -107,15 +107,15 @@
       <Real unit="N"/>
     </ScalarVariable>
     <!-- 14 -->
-    <ScalarVariable name="v_wc_x" valueReference="13" causality="output" variability="discrete" initial="calculated" description="Velocity of the wheel centre, chassis frame x: trapezoidal integral of a_wc_x from rest, 0.5 s washout">
+    <ScalarVariable name="v_wc_x" valueReference="13" causality="output" variability="discrete" initial="calculated" description="Velocity of the wheel centre, chassis frame x (NARX v_wc network)">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 15 -->
-    <ScalarVariable name="v_wc_y" valueReference="14" causality="output" variability="discrete" initial="calculated" description="Velocity of the wheel centre, chassis frame y: trapezoidal integral of a_wc_y from rest, 0.5 s washout">
+    <ScalarVariable name="v_wc_y" valueReference="14" causality="output" variability="discrete" initial="calculated" description="Velocity of the wheel centre, chassis frame y (NARX v_wc network)">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 16 -->
-    <ScalarVariable name="v_wc_z" valueReference="15" causality="output" variability="discrete" initial="calculated" description="Velocity of the wheel centre, chassis frame z: trapezoidal integral of a_wc_z from rest, 0.5 s washout">
+    <ScalarVariable name="v_wc_z" valueReference="15" causality="output" variability="discrete" initial="calculated" description="Velocity of the wheel centre, chassis frame z (NARX v_wc network)">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 17 -->
