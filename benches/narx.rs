@@ -5,6 +5,9 @@
 //!
 //! - `epoch/open_loop`, `epoch/closed_loop`: one trainbr epoch's heavy
 //!   part — normal equations, eigendecomposition, one mu trial.
+//! - `gram/p203`: the Gram accumulation alone, the closed-loop rows of
+//!   the a_wc network (`P = 203`), throughput in flops (`dim^2` per row:
+//!   the upper triangle's multiply-adds).
 //! - `step/closed_loop_*`: one 1 ms closed-loop inference step, the
 //!   hand-written loops against the same step through nalgebra `gemv`.
 //! - full training (one restart, 100 OL + 100 CL epochs), timed once
@@ -13,11 +16,12 @@
 use std::hint::black_box;
 use std::time::Instant;
 
-use criterion::{criterion_group, Criterion};
+use criterion::{criterion_group, Criterion, Throughput};
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use wishbone::narx::division::{divideblock, Division};
+use wishbone::narx::gram::gram;
 use wishbone::narx::init::initnw;
 use wishbone::narx::jacobian::{closed_loop_normal, open_loop_normal};
 use wishbone::narx::mapminmax::MapMinMax;
@@ -79,6 +83,29 @@ fn epochs(c: &mut Criterion) {
                 e.eigenvalues[0],
                 sse(&net, &s, d.start, d.train.clone(), Loop::Closed),
             ))
+        })
+    });
+    g.finish();
+}
+
+fn gram_alone(c: &mut Criterion) {
+    let (dim, rows) = (203, 49_152);
+    // 1024 distinct rows (1.7 MB) reused: the producer stays cheap.
+    let pool: Vec<f64> = (0..1024 * dim).map(|i| (i as f64 * 0.37).sin()).collect();
+    let mut g = c.benchmark_group("gram");
+    g.sample_size(20);
+    g.throughput(Throughput::Elements((rows * dim * dim) as u64));
+    g.bench_function("p203", |b| {
+        b.iter(|| {
+            let mut r = 0;
+            let m = gram(dim, |block| {
+                while r < rows && block.room() > 0 {
+                    let o = (r % 1024) * dim;
+                    block.push(&pool[o..o + dim]);
+                    r += 1;
+                }
+            });
+            black_box(m[(0, 0)])
         })
     });
     g.finish();
@@ -197,7 +224,7 @@ fn full_training() {
     );
 }
 
-criterion_group!(benches, step, epochs);
+criterion_group!(benches, step, gram_alone, epochs);
 
 fn main() {
     benches();

@@ -7,7 +7,8 @@
 //!
 //! - [`network`]: architecture, parameter layout, open/closed-loop simulation.
 //! - [`mapminmax`]: normalisation to [-1, 1].
-//! - [`jacobian`], [`gram`]: normal equations, feed-forward and RTRL.
+//! - [`jacobian`], [`gram`], [`rtrl`]: normal equations, feed-forward and
+//!   RTRL sensitivities.
 //! - [`train`]: trainbr / trainlm.
 //! - [`init`], [`division`], [`procedure`]: the thesis training procedure.
 //! - [`metrics`]: MSE, nMAE, R2.
@@ -30,6 +31,7 @@ pub mod metrics;
 pub mod model;
 pub mod network;
 pub mod procedure;
+pub mod rtrl;
 pub mod search;
 pub mod synthetic;
 
