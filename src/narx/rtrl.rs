@@ -41,7 +41,10 @@ pub struct Sensitivities<'a> {
     y: Vec<f64>,
     /// `A_k = W2 diag(sigma')`, `N_y x N`.
     am: Vec<f64>,
-    /// `C_k`, `N_y x n_y N_y`.
+    /// `W1_fb` in the history's order, `N x n_y N_y`: row `i` is
+    /// `[W1_fb,n_y(i, ..), .., W1_fb,1(i, ..)]`.
+    w_fb: Vec<f64>,
+    /// `C_k = A_k w_fb`, `N_y x n_y N_y`.
     coef: Vec<f64>,
 }
 
@@ -68,6 +71,12 @@ impl<'a> Sensitivities<'a> {
             h: vec![0.0; n],
             y: vec![0.0; ny],
             am: vec![0.0; ny * n],
+            w_fb: (0..n)
+                .flat_map(|i| {
+                    let taps = &net.hidden_row(i)[a.input_taps()..a.regressor_len()];
+                    taps.chunks_exact(ny).rev().flatten().copied()
+                })
+                .collect(),
             coef: vec![0.0; ny * a.n_y * ny],
             range,
         }
@@ -138,14 +147,15 @@ impl<'a> Sensitivities<'a> {
         self.fb[k * ny..(k + 1) * ny].copy_from_slice(&self.y);
         // Recurrent part C_k H_k; history slots before `start` are zero.
         let hist = a.n_y * ny;
-        for m in 0..ny {
-            for s in 0..a.n_y {
-                let l = a.n_y - s;
-                for c in 0..ny {
-                    let tap = a.input_taps() + (l - 1) * ny + c;
-                    self.coef[m * hist + s * ny + c] = (0..n)
-                        .map(|i| self.am[m * n + i] * net.hidden_row(i)[tap])
-                        .sum();
+        for (cm, am) in self
+            .coef
+            .chunks_exact_mut(hist)
+            .zip(self.am.chunks_exact(n))
+        {
+            cm.iter_mut().for_each(|v| *v = 0.0);
+            for (ami, w) in am.iter().zip(self.w_fb.chunks_exact(hist)) {
+                for (c, wt) in cm.iter_mut().zip(w) {
+                    *c += ami * wt;
                 }
             }
         }
@@ -176,35 +186,56 @@ unsafe fn small_product_fma(out: &mut [f64], coef: &[f64], window: &[f64], p: us
     small_product_body(out, coef, window, p, f64::mul_add);
 }
 
-/// Columns per pass: 16 accumulators (4 AVX2 registers) per output row,
-/// enough independent chains to hide the FMA latency.
-const COLS: usize = 16;
-
 #[inline(always)]
 fn small_product_body(
     out: &mut [f64],
     coef: &[f64],
     window: &[f64],
     p: usize,
-    fma: impl Fn(f64, f64, f64) -> f64,
+    fma: impl Fn(f64, f64, f64) -> f64 + Copy,
 ) {
     let t = window.len() / p;
     for (row, cm) in out.chunks_exact_mut(p).zip(coef.chunks_exact(t)) {
         let mut j = 0;
-        while j + COLS <= p {
-            let mut acc: [f64; COLS] = row[j..j + COLS].try_into().unwrap();
-            for (w, &c) in window.chunks_exact(p).zip(cm) {
-                for (s, &v) in acc.iter_mut().zip(&w[j..j + COLS]) {
-                    *s = fma(c, v, *s);
-                }
-            }
-            row[j..j + COLS].copy_from_slice(&acc);
-            j += COLS;
+        while j + 32 <= p {
+            columns::<32>(row, j, cm, window, p, fma);
+            j += 32;
         }
-        for (jj, o) in row.iter_mut().enumerate().skip(j) {
-            for (w, &c) in window.chunks_exact(p).zip(cm) {
-                *o = fma(c, w[jj], *o);
-            }
+        if j + 16 <= p {
+            columns::<16>(row, j, cm, window, p, fma);
+            j += 16;
+        }
+        if j + 8 <= p {
+            columns::<8>(row, j, cm, window, p, fma);
+            j += 8;
+        }
+        if j + 4 <= p {
+            columns::<4>(row, j, cm, window, p, fma);
+            j += 4;
+        }
+        for j in j..p {
+            columns::<1>(row, j, cm, window, p, fma);
         }
     }
+}
+
+/// Columns `j..j + W` of one output row, in `W` accumulators: 32 columns
+/// are 8 AVX2 registers, enough independent FMA chains to cover the FMA
+/// latency (16 columns ran at half the FMA rate).
+#[inline(always)]
+fn columns<const W: usize>(
+    row: &mut [f64],
+    j: usize,
+    cm: &[f64],
+    window: &[f64],
+    p: usize,
+    fma: impl Fn(f64, f64, f64) -> f64,
+) {
+    let mut acc: [f64; W] = row[j..j + W].try_into().expect("W columns");
+    for (w, &c) in window.chunks_exact(p).zip(cm) {
+        for (s, &v) in acc.iter_mut().zip(&w[j..j + W]) {
+            *s = fma(c, v, *s);
+        }
+    }
+    row[j..j + W].copy_from_slice(&acc);
 }
