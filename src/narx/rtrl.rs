@@ -221,7 +221,7 @@ fn small_product_body(
 
 /// Columns `j..j + W` of one output row, in `W` accumulators: 32 columns
 /// are 8 AVX2 registers, enough independent FMA chains to cover the FMA
-/// latency (16 columns ran at half the FMA rate).
+/// latency (with 16, 4 chains, the whole RTRL pass took 15 % longer).
 #[inline(always)]
 fn columns<const W: usize>(
     row: &mut [f64],
