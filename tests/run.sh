@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Every test of the project: the Rust workspace, then the FMUs as a user's
-# importer sees them (fmpy + pytest in a venv from PyPI).
+# importer sees them (fmpy + pytest in a venv from PyPI, and fmi-sim from
+# crates.io as a second importer).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
@@ -22,6 +23,18 @@ want="$(sha256sum tests/fmpy/requirements.txt | cut -d' ' -f1)"
 if [ "$(cat "$stamp" 2>/dev/null || true)" != "$want" ]; then
     .venv/bin/python -m pip install --quiet --disable-pip-version-check -r tests/fmpy/requirements.txt
     echo "$want" > "$stamp"
+fi
+
+echo "== fmi-sim, the second FMI importer (crates.io), into target/tools/"
+# Built once per machine (about 10 min of CPU); its fmi-sys runs bindgen,
+# which needs libclang: the PyPI wheel in .venv has the library but not
+# clang's builtin headers (stddef.h), so gcc's are put on the path.
+FMI_SIM_VERSION=0.7.0
+if ! grep -qs "^\"fmi-sim $FMI_SIM_VERSION " target/tools/.crates.toml; then
+    LIBCLANG_PATH="$(.venv/bin/python -c 'import clang, os; print(os.path.join(os.path.dirname(clang.__file__), "native"))')" \
+    BINDGEN_EXTRA_CLANG_ARGS="-isystem $(gcc -print-file-name=include)" \
+    CARGO_TARGET_DIR=target/tools-build \
+        cargo install --locked --root target/tools fmi-sim --version "$FMI_SIM_VERSION"
 fi
 
 echo "== FMUs: target/fmu/ (shipped) and target/fmu-fixture/ (test-only fixture)"
