@@ -980,9 +980,11 @@ fn warnings_are_logged_only_when_their_category_is_on() {
     assert_eq!(m.len(), 1, "once per excursion: {m:?}");
     assert_eq!(m[0].category, "logStatusWarning");
     assert_eq!(m[0].status, Status::Warning as i32);
+    // Stamped with the sample whose input it is: the first of the two, at
+    // t = 2 ms, not the end of the step.
     assert_eq!(
         m[0].text,
-        "t = 0.003 s: input u_2 = -3000 is outside the envelope the model was validated for"
+        "t = 0.002 s: input u_2 = -3000 is outside the envelope the model was validated for"
     );
     assert_eq!(
         f.set_debug_logging(true, &["logNoSuchThing"]),

@@ -150,8 +150,9 @@ impl<M: Model> Instance<M> {
         self.core.clock.check_point(t)?;
         let mut status = Status::Ok;
         for _ in 0..n {
+            let t = self.core.clock.time();
             self.step_once()?;
-            status = status.max(self.report_warning());
+            status = status.max(self.report_warning(t));
         }
         Ok(status)
     }
@@ -170,11 +171,11 @@ impl<M: Model> Instance<M> {
     }
 
     /// Log the model's pending warning (formatted only if its category is
-    /// on); the call then answers fmi2Warning.
-    fn report_warning(&mut self) -> Status {
+    /// on), stamped with `t`, the start of the sample whose inputs raised
+    /// it; the call then answers fmi2Warning.
+    fn report_warning(&mut self, t: f64) -> Status {
         match self.core.model.take_warning() {
             Some(w) => {
-                let t = self.core.clock.time();
                 self.log.warning(format_args!("t = {t} s: {w}"));
                 Status::Warning
             }
@@ -272,12 +273,13 @@ impl<M: Model> Instance<M> {
             }
             self.swap_inputs()?;
             while due(self) {
+                let t = self.core.clock.time();
                 if let Err(e) = self.step_once() {
                     // Inputs back as the host set them, then report.
                     self.swap_inputs()?;
                     return Err(e);
                 }
-                status = status.max(self.report_warning());
+                status = status.max(self.report_warning(t));
                 let (t, k) = (self.core.clock.time(), self.core.clock.ticks());
                 self.log
                     .event(format_args!("time event: sample tick {k} at t = {t} s"));
