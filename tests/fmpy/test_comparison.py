@@ -2,7 +2,8 @@
 WishbonePhysics on the 11 test maneuvers (Co-Simulation, 1 ms), scored from
 t = 0. Writes target/report/ (table.md, results.json, one PNG per maneuver).
 The thresholds are what the shipped weights meet with margin; the issue's
-targets (F_lcas <= 0.01, a_wc <= 0.02) are in the report."""
+targets (F_lcas <= 0.01, a_wc <= 0.02) are in the report, and v_wc is held
+to the same 0.025 as a_wc."""
 
 from __future__ import annotations
 
@@ -17,8 +18,10 @@ REPORT = ROOT / "target" / "report"
 
 #: Overall nMAE from t = 0 that every test maneuver must stay under, with
 #: margin over the shipped weights' worst maneuver (a_wc 0.0192 on dlc_100,
-#: F_lcas 0.0032 on step_steer_1; the issue's targets are 0.02 and 0.01).
-LIMITS = {"a_wc": 0.025, "F_lcas": 0.005}
+#: F_lcas 0.0032 on step_steer_1, v_wc 0.0160 on step_steer_1; the issue's
+#: targets are 0.02 and 0.01 for a_wc and F_lcas, the thesis' v_wc 0.26 to
+#: 0.89).
+LIMITS = {"a_wc": 0.025, "F_lcas": 0.005, "v_wc": 0.025}
 
 
 @pytest.fixture(scope="module")
@@ -35,8 +38,10 @@ def test_narx_tracks_physics_from_t0(results, maneuver, vector):
     s = results[maneuver]["from_0s"][vector]
     assert s["nmae_overall"] <= LIMITS[vector], (maneuver, vector, s)
     if vector == "F_lcas":
-        # a_wc's R2 is not asserted: on a straight, smooth maneuver a
-        # component barely moves and R2 compares errors with that tiny variance.
+        # a_wc's and v_wc's R2 are not asserted: on a straight, smooth
+        # maneuver (and after the step steer's rack step, the one sharp
+        # transient) a component barely moves, and R2 compares errors with
+        # that tiny variance.
         assert s["r2"] > 0.99, (maneuver, vector, s)
 
 
