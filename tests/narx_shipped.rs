@@ -5,6 +5,7 @@
 //! FMU ships must pass the step-settling check.
 
 use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
 
 use wishbone::fmi::model::Model;
 use wishbone::maneuvers::{self, DEFAULT_SEED};
@@ -21,18 +22,22 @@ fn root() -> &'static Path {
 }
 
 /// `racetrack.csv` and `racetrack.targets.csv`, regenerated into a fresh
-/// directory.
-fn regenerated_racetrack() -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("wishbone-shipped-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let maneuver = maneuvers::generate("racetrack", DEFAULT_SEED).unwrap();
-    let path = maneuver.write_csv(&dir).unwrap();
-    let table = wishbone::data::read_csv(&path, &wishbone::data::MANEUVER_HEADER).unwrap();
-    let targets = reference::simulate(&table).unwrap();
-    let header: Vec<&str> = targets.header.iter().map(String::as_str).collect();
-    let columns: Vec<&[f64]> = targets.columns.iter().map(Vec::as_slice).collect();
-    wishbone::data::write_csv(&dir.join("racetrack.targets.csv"), &header, &columns).unwrap();
-    dir
+/// directory once per test process (the tests run in parallel threads and
+/// share it).
+fn regenerated_racetrack() -> &'static Path {
+    static DIR: OnceLock<PathBuf> = OnceLock::new();
+    DIR.get_or_init(|| {
+        let dir = std::env::temp_dir().join(format!("wishbone-shipped-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let maneuver = maneuvers::generate("racetrack", DEFAULT_SEED).unwrap();
+        let path = maneuver.write_csv(&dir).unwrap();
+        let table = wishbone::data::read_csv(&path, &wishbone::data::MANEUVER_HEADER).unwrap();
+        let targets = reference::simulate(&table).unwrap();
+        let header: Vec<&str> = targets.header.iter().map(String::as_str).collect();
+        let columns: Vec<&[f64]> = targets.columns.iter().map(Vec::as_slice).collect();
+        wishbone::data::write_csv(&dir.join("racetrack.targets.csv"), &header, &columns).unwrap();
+        dir
+    })
 }
 
 fn file_name(path: &str) -> String {
