@@ -10,9 +10,11 @@ use std::sync::OnceLock;
 use wishbone::fmi::model::Model;
 use wishbone::maneuvers::{self, DEFAULT_SEED};
 use wishbone::narx::dataset;
-use wishbone::narx::division::divideblock;
+use wishbone::narx::division::{divideblock, Division};
 use wishbone::narx::fmu::NarxFmu;
 use wishbone::narx::metrics::Metrics;
+use wishbone::narx::model::NarxModel;
+use wishbone::narx::procedure::TrainingData;
 use wishbone::narx::settling;
 use wishbone::narx::weights::{DataFile, WeightsFile};
 use wishbone::physics::reference;
@@ -38,6 +40,20 @@ fn regenerated_racetrack() -> &'static Path {
         wishbone::data::write_csv(&dir.join("racetrack.targets.csv"), &header, &columns).unwrap();
         dir
     })
+}
+
+/// The regenerated racetrack as `model`'s training signals, and the
+/// thesis' 70/15/15 block division of it.
+fn racetrack_for(model: &NarxModel) -> (TrainingData, Division) {
+    let (data, _) = dataset::load(
+        regenerated_racetrack(),
+        &["racetrack".into()],
+        &model.input_names,
+        &model.output_names,
+    )
+    .unwrap();
+    let d = divideblock(data.len(), model.net.arch.max_delay(), (0.7, 0.15, 0.15));
+    (data, d)
 }
 
 fn file_name(path: &str) -> String {
@@ -77,15 +93,8 @@ fn shipped_weights_reproduce_their_recorded_metrics_on_regenerated_data() {
             );
         }
 
-        let (data, _) = dataset::load(
-            &dir,
-            &["racetrack".into()],
-            &model.input_names,
-            &model.output_names,
-        )
-        .unwrap();
+        let (data, d) = racetrack_for(&model);
         let ny = model.output_names.len();
-        let d = divideblock(data.len(), model.net.arch.max_delay(), (0.7, 0.15, 0.15));
         let sim = model.simulate_from_targets(&data.u, &data.y, d.start);
         let m = Metrics::of(&sim[d.test.start * ny..], &data.y[d.test.start * ny..], ny);
         let report = &training.report;
@@ -127,19 +136,11 @@ fn shipped_weights_reproduce_their_recorded_metrics_on_regenerated_data() {
 /// show one (`narx::settling`).
 #[test]
 fn shipped_networks_settle_after_input_steps() {
-    let dir = regenerated_racetrack();
     for resource in NarxFmu::RESOURCES {
         let path = root().join(resource.source);
         let model = WeightsFile::load(&path).unwrap().to_model(&path).unwrap();
-        let (data, _) = dataset::load(
-            &dir,
-            &["racetrack".into()],
-            &model.input_names,
-            &model.output_names,
-        )
-        .unwrap();
+        let (data, d) = racetrack_for(&model);
         let nu = model.input_names.len();
-        let d = divideblock(data.len(), model.net.arch.max_delay(), (0.7, 0.15, 0.15));
         let check = settling::check(&model, &data.u[d.train.start * nu..d.train.end * nu]);
         assert!(check.settled(), "{}: {check:?}", resource.source);
     }
