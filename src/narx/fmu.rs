@@ -25,8 +25,8 @@
 //!   is followed by one warm-started Newton step per sample.
 //! - v_wc comes from its own network: integrating a_wc, the thesis' route,
 //!   integrates the a_wc network's errors too (nMAE 0.10 to 0.35 on the
-//!   test maneuvers even through a washout, against 0.008 to 0.046 with the
-//!   network; `weights/REPORT.md`).
+//!   test maneuvers even through a washout, against 0.0055 to 0.016 with
+//!   the network; `weights/REPORT.md`).
 //! - `in_envelope` is false while any input lies outside the range the
 //!   networks saw in training; each excursion logs one warning.
 
@@ -210,14 +210,16 @@ pub struct NarxFmu {
     pending_warning: Option<Warning>,
 }
 
-/// Newton steps per sample that follow the a_wc fixed point. One suffices:
+/// Newton steps per sample that follow the fixed point of the a_wc and
+/// v_wc networks. One suffices:
 /// from the last sample's fixed point the step converges quadratically, so
 /// the error left is second order in 1 ms of input change (at most 1.2e-6
 /// m/s2 on the load sweep of `tests/narx_fmu.rs`, four orders below the
 /// network's own error) and does not accumulate.
 const REST_NEWTON_STEPS: usize = 1;
+
 impl NarxFmu {
-    /// Load and validate both networks from a `resources/` directory.
+    /// Load and validate the three networks from a `resources/` directory.
     pub fn load(resources: &Path) -> Result<NarxFmu, ModelError> {
         let nets = [
             Net::load(resources, &NETWORKS[0])?,

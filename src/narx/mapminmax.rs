@@ -5,6 +5,20 @@
 
 use serde::{Deserialize, Serialize};
 
+/// Smallest and largest value of each channel of time-major data
+/// (`data[k * channels + c]`).
+pub fn channel_range(data: &[f64], channels: usize) -> (Vec<f64>, Vec<f64>) {
+    let mut min = vec![f64::INFINITY; channels];
+    let mut max = vec![f64::NEG_INFINITY; channels];
+    for row in data.chunks_exact(channels) {
+        for c in 0..channels {
+            min[c] = min[c].min(row[c]);
+            max[c] = max[c].max(row[c]);
+        }
+    }
+    (min, max)
+}
+
 /// The per-channel ranges of one signal group (inputs or outputs).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct MapMinMax {
@@ -21,14 +35,7 @@ impl MapMinMax {
     /// mapped to -1: exactly what MATLAB's `mapminmax` does for a constant
     /// row, and it keeps `min < max` for the weights file.
     pub fn fit(data: &[f64], channels: usize) -> Self {
-        let mut min = vec![f64::INFINITY; channels];
-        let mut max = vec![f64::NEG_INFINITY; channels];
-        for row in data.chunks_exact(channels) {
-            for c in 0..channels {
-                min[c] = min[c].min(row[c]);
-                max[c] = max[c].max(row[c]);
-            }
-        }
+        let (min, mut max) = channel_range(data, channels);
         for c in 0..channels {
             if max[c] - min[c] <= f64::EPSILON * min[c].abs().max(1.0) {
                 max[c] = min[c] + 2.0;

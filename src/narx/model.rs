@@ -15,14 +15,7 @@ pub struct Envelope {
 impl Envelope {
     /// Per-channel range of time-major data.
     pub fn of(data: &[f64], channels: usize) -> Self {
-        let mut min = vec![f64::INFINITY; channels];
-        let mut max = vec![f64::NEG_INFINITY; channels];
-        for row in data.chunks_exact(channels) {
-            for c in 0..channels {
-                min[c] = min[c].min(row[c]);
-                max[c] = max[c].max(row[c]);
-            }
-        }
+        let (min, max) = super::mapminmax::channel_range(data, channels);
         Self { min, max }
     }
 }

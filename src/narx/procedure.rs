@@ -373,15 +373,17 @@ pub fn run(
         .map(|r| order[..chosen].contains(&r))
         .collect();
 
+    let train_u = &data.u[d.train.start * nu..d.train.end * nu];
+    let input_envelope = Envelope::of(train_u, nu);
     let model_of = |net: Narx| NarxModel {
         net,
         input_names: data.input_names.clone(),
         output_names: data.output_names.clone(),
         input_norm: input_norm.clone(),
         output_norm: output_norm.clone(),
-        input_envelope: Envelope::of(&data.u[d.train.start * nu..d.train.end * nu], nu),
+        input_envelope: input_envelope.clone(),
     };
-    let train_u = &data.u[d.train.start * nu..d.train.end * nu];
+    let settling_of = |net: &Narx| settling::check(&model_of(net.clone()), train_u);
 
     // Phase 2: closed-loop training and test; keep whichever of the open-
     // and closed-loop-trained networks settles, and of those (or of both)
@@ -390,7 +392,7 @@ pub fn run(
         .into_par_iter()
         .enumerate()
         .map(|(restart, (net, ol, mse_test_ol, mse_after_ol, _))| {
-            let (kept, cl, mse_cl, kept_cl) = if opts.epochs_cl > 0 && selected[restart] {
+            let (kept, cl, mse_cl, kept_cl, settling) = if opts.epochs_cl > 0 && selected[restart] {
                 let mut cl_net = net.clone();
                 let cl = train::train(&mut cl_net, &win, Loop::Closed, &cl_opts, &mut |e| {
                     on_event(&Event::Epoch {
@@ -406,17 +408,16 @@ pub fn run(
                     max_epochs: opts.epochs_cl,
                 });
                 let mse_cl = cl_test_mse(&cl_net, &series, &d);
-                let settled_cl = settling::check(&model_of(cl_net.clone()), train_u).settled();
-                let settled_ol = || settling::check(&model_of(net.clone()), train_u).settled();
-                let keep_cl = if settled_cl {
-                    mse_cl <= mse_after_ol || !settled_ol()
-                } else {
-                    !settled_ol() && mse_cl <= mse_after_ol
+                let (s_cl, s_ol) = (settling_of(&cl_net), settling_of(&net));
+                let keep_cl = match (s_cl.settled(), s_ol.settled()) {
+                    (true, false) => true,
+                    (false, true) => false,
+                    _ => mse_cl <= mse_after_ol,
                 };
                 if keep_cl {
-                    (cl_net, Some(cl), mse_cl, true)
+                    (cl_net, Some(cl), mse_cl, true, s_cl)
                 } else {
-                    (net, Some(cl), mse_after_ol, false)
+                    (net, Some(cl), mse_after_ol, false, s_ol)
                 }
             } else {
                 on_event(&Event::PhaseDone {
@@ -425,10 +426,10 @@ pub fn run(
                     epochs: 0,
                     max_epochs: opts.epochs_cl,
                 });
-                (net, None, mse_after_ol, false)
+                let s_ol = settling_of(&net);
+                (net, None, mse_after_ol, false, s_ol)
             };
             let nmae_test_cl = test_nmae(&kept, &output_norm, &series, &d);
-            let settling = settling::check(&model_of(kept.clone()), train_u);
             (
                 kept,
                 RestartSummary {

@@ -93,3 +93,51 @@ pub fn check(model: &NarxModel, u: &[f64]) -> Settling {
         worst_swing,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::narx::mapminmax::MapMinMax;
+    use crate::narx::model::Envelope;
+    use crate::narx::network::{Activation, Architecture, Narx};
+
+    /// `y(k) = tanh(u(k) + w y(k-1))` on identity normalisation: stable
+    /// for |w| < 1; for w = -3 every equilibrium is unstable and a step ends
+    /// in the period-2 cycle `y = ±0.99...`.
+    fn model(w: f64) -> NarxModel {
+        let arch = Architecture {
+            n_inputs: 1,
+            n_outputs: 1,
+            hidden: 1,
+            n_u: 0,
+            n_y: 1,
+            activation: Activation::Tansig,
+        };
+        let unit = MapMinMax {
+            min: vec![-1.0],
+            max: vec![1.0],
+        };
+        NarxModel {
+            // Hidden row [u(k), y(k-1), b1], output row [W2, b2].
+            net: Narx::new(arch, vec![1.0, w, 0.0, 1.0, 0.0]),
+            input_names: vec!["u".into()],
+            output_names: vec!["y".into()],
+            input_norm: unit.clone(),
+            output_norm: unit,
+            input_envelope: Envelope::of(&[-1.0, 1.0], 1),
+        }
+    }
+
+    #[test]
+    fn a_limit_cycle_is_caught_and_a_stable_loop_passes() {
+        let u: Vec<f64> = (0..5000).map(|k| 0.8 * (k as f64 * 1e-3).sin()).collect();
+        let stable = check(&model(0.5), &u);
+        assert!(stable.settled(), "{stable:?}");
+        assert!(stable.worst_swing < 1e-12, "{stable:?}");
+        let cycling = check(&model(-3.0), &u);
+        assert_eq!(cycling.steps, STEPS);
+        // Every step but those whose two samples coincide ends cycling.
+        assert!(cycling.unsettled > STEPS * 9 / 10, "{cycling:?}");
+        assert!(cycling.worst_swing > 0.9, "{cycling:?}");
+    }
+}
