@@ -64,7 +64,7 @@
     </ScalarVariable>
     <!-- 3 -->
     <ScalarVariable name="F_wc_z" valueReference="2" causality="input" variability="continuous" description="Force of the tyre on the wheel carrier at the wheel centre, z of frame C">
-      <Real unit="N" start="0"/>
+      <Real unit="N" start="691.6"/>
     </ScalarVariable>
     <!-- 4 -->
     <ScalarVariable name="M_wc_x" valueReference="3" causality="input" variability="continuous" description="Torque of the tyre on the wheel carrier about the wheel centre, x of frame C">

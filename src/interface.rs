@@ -1,55 +1,86 @@
 //! The interface both Wishbone FMUs share (ARCHITECTURE.md): the seven
-//! inputs, and the units of every shared variable. Written once here, so
-//! `WishbonePhysics` and `WishboneNarx` cannot drift apart and a vehicle
-//! model can swap one for the other.
+//! inputs with their start values, and the units of every shared variable.
+//! Written once here, so `WishbonePhysics` and `WishboneNarx` cannot drift
+//! apart and a vehicle model can swap one for the other.
 
 use crate::fmi::model::{Unit, Variable};
 
-/// Value references 0..=6, the same in both FMUs.
+/// [N] The static front-left wheel load the suspension is designed for
+/// (PHYSICS.md T3: the wheel centre at design height, gravity on). It is
+/// the start value of `F_wc_z`, so an importer that runs an FMU unconnected
+/// (fmusim, OMSimulator, the Compliance Checker) sees a car at rest at
+/// design height, inside the surrogate's envelope, not a wheel hanging on
+/// its rebound stop.
+pub const DESIGN_F_WC_Z: f64 = 691.6;
+
+/// Value references 0..=6, the same in both FMUs. Start values: the car at
+/// rest, straight ahead ([`DESIGN_F_WC_Z`], everything else 0).
 pub const HUB_INPUTS: [Variable; 7] = [
     Variable::input(
         "F_wc_x",
         0,
         "N",
+        0.0,
         "Force of the tyre on the wheel carrier at the wheel centre, x of wheel-carrier frame C",
     ),
     Variable::input(
         "F_wc_y",
         1,
         "N",
+        0.0,
         "Force of the tyre on the wheel carrier at the wheel centre, y of frame C",
     ),
     Variable::input(
         "F_wc_z",
         2,
         "N",
+        DESIGN_F_WC_Z,
         "Force of the tyre on the wheel carrier at the wheel centre, z of frame C",
     ),
     Variable::input(
         "M_wc_x",
         3,
         "N.m",
+        0.0,
         "Torque of the tyre on the wheel carrier about the wheel centre, x of frame C",
     ),
     Variable::input(
         "M_wc_y",
         4,
         "N.m",
+        0.0,
         "Torque of the tyre on the wheel carrier about the wheel centre, y of frame C",
     ),
     Variable::input(
         "M_wc_z",
         5,
         "N.m",
+        0.0,
         "Torque of the tyre on the wheel carrier about the wheel centre, z of frame C",
     ),
     Variable::input(
         "s_rack",
         6,
         "m",
+        0.0,
         "Commanded steering-rack displacement, + = rack moves to +y (toe-out of this wheel)",
     ),
 ];
+
+/// Start values of [`HUB_INPUTS`], in value-reference order: what the
+/// models take back at `fmi2Reset`.
+pub const HUB_INPUT_STARTS: [f64; 7] = {
+    let mut out = [0.0; 7];
+    let mut i = 0;
+    while i < 7 {
+        out[i] = match HUB_INPUTS[i].start {
+            Some(x) => x,
+            None => panic!("every input has a start value"),
+        };
+        i += 1;
+    }
+    out
+};
 
 /// Names of [`HUB_INPUTS`], in value-reference order.
 pub const HUB_INPUT_NAMES: [&str; 7] = [

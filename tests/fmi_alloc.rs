@@ -71,10 +71,9 @@ fn set_real_do_step_get_real_allocate_nothing_after_instantiation() {
     let n = allocations_in(|| {
         for k in 0..10_000u32 {
             let t = f64::from(k) * TS;
-            u[0] = t.sin() * 2000.0; // leaves the envelope: a warning, logging off
+            u[0] = t.sin() * 2000.0; // leaves the envelope: an advisory, logging off
             assert_eq!(lag.set_real(&u_vr, &u), Status::Ok);
-            let s = lag.do_step(t, TS);
-            assert!(s == Status::Ok || s == Status::Warning);
+            assert_eq!(lag.do_step(t, TS), Status::Ok);
             // SAFETY: our live instance and arrays of six elements.
             let g = unsafe {
                 wishbone::fmi::api::get_real::<Lag>(lag.c, y_vr.as_ptr(), 6, y.as_mut_ptr())
@@ -173,6 +172,13 @@ fn shipped_cycle_allocates_nothing<M: wishbone::fmi::model::Model>() {
             };
             assert_eq!(g, Status::Ok);
         }
+        // Steps between ticks (a 0.7 ms master grid) take the same path
+        // plus the substeps: still nothing allocated.
+        let mut t = 5.0;
+        for _ in 0..1_000 {
+            assert_eq!(fmu.do_step(t, 0.7e-3), Status::Ok);
+            t += 0.7e-3;
+        }
     });
     assert_eq!(
         n,
@@ -237,5 +243,5 @@ fn the_counter_sees_an_allocation_and_a_logged_error() {
     // counter is not blind to the FMI layer.
     let lag = instantiate::<Lag>(Kind::CoSimulation);
     lag.initialize();
-    assert!(allocations_in(|| assert_eq!(lag.do_step(0.0, 1.5 * TS), Status::Error)) > 0);
+    assert!(allocations_in(|| assert_eq!(lag.do_step(0.0, -TS), Status::Error)) > 0);
 }

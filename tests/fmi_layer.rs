@@ -152,10 +152,14 @@ fn every_illegal_call_is_refused_naming_function_and_state_and_changes_nothing()
     assert_eq!(m.instance().core.state, State::Error);
     let s = m.set_real(&[F], &[1.0]);
     assert_refused(&m, s, "fmi2SetReal", "Error");
-    let s = m.terminate();
-    assert_refused(&m, s, "fmi2Terminate", "Error");
     let s = m.enter_event_mode();
     assert_refused(&m, s, "fmi2EnterEventMode", "Error");
+    // Importers terminate whatever happened: that works after an error,
+    // and then only reading, reset and free remain.
+    assert_eq!(m.terminate(), Status::Ok);
+    assert_eq!(m.instance().core.state, State::Terminated);
+    let s = m.terminate();
+    assert_refused(&m, s, "fmi2Terminate", "Terminated");
 }
 
 #[test]
@@ -200,7 +204,7 @@ impl Model for Panicky {
     fn initialize(&mut self) -> Result<(), ModelError> {
         Ok(())
     }
-    fn step(&mut self) -> Result<(), ModelError> {
+    fn step(&mut self, _dt: f64) -> Result<(), ModelError> {
         panic!("step {} refused", 0)
     }
     fn serialize(&self, _: &mut Vec<u8>) {}
@@ -454,26 +458,92 @@ fn start_values_set_before_initialization_are_used_by_initialize() {
 // ---------------------------------------------------------------------------
 
 #[test]
-fn a_step_that_is_not_a_whole_multiple_of_1ms_is_refused() {
-    for h in [1.5e-3, 0.5e-3, 2.0001e-3] {
-        let f = cs_lag();
-        assert_eq!(f.do_step(0.0, h), Status::Error, "h = {h}");
-        let m = f.last_message();
-        assert!(
-            m.starts_with("fmi2DoStep: communication step size")
-                && m.contains("not a whole multiple of the sample time 0.001 s"),
-            "{m}"
-        );
-        assert_eq!(f.instance().core.clock.ticks(), 0, "nothing stepped");
+fn a_step_between_ticks_holds_a_sampled_model_and_fires_each_tick_it_reaches() {
+    // Lag: y(k+1) = y(k) + (u - y(k)) / 2 per tick; a whole-tick reference.
+    let (whole, part) = (cs_lag(), cs_lag());
+    for f in [&whole, &part] {
+        assert_eq!(f.set_real(&[U[0]], &[1.0]), Status::Ok);
     }
-    for h in [0.0, -1e-3] {
+    let mut reference = Vec::new();
+    for k in 0..6 {
+        assert_eq!(whole.do_step(k as f64 * TS, TS), Status::Ok);
+        reference.push(whole.real(Y[0]));
+    }
+    // 0.7 ms steps on a t += h grid: after each, the output of the last
+    // tick reached, held in between.
+    let (mut t, h) = (0.0, 0.7e-3);
+    for _ in 0..8 {
+        assert_eq!(part.do_step(t, h), Status::Ok, "{}", part.last_message());
+        t += h;
+        let ticks = ((t / TS) + 1e-9).floor() as usize;
+        let held = if ticks == 0 {
+            0.0
+        } else {
+            reference[ticks - 1]
+        };
+        assert_eq!(part.real(Y[0]), held, "t = {t}");
+        assert_eq!(part.instance().core.clock.ticks() as usize, ticks);
+    }
+    for h in [0.0, -1e-3, f64::NAN] {
         let f = cs_lag();
         assert_eq!(f.do_step(0.0, h), Status::Error);
-        assert!(f.last_message().contains("must be > 0"));
+        assert!(
+            f.last_message().starts_with("fmi2DoStep: "),
+            "{}",
+            f.last_message()
+        );
     }
-    let f = cs_lag();
-    assert_eq!(f.do_step(0.0, 0.01), Status::Ok, "10 ms is 10 ticks");
-    assert_eq!(f.instance().core.clock.ticks(), 10);
+}
+
+#[test]
+fn a_continuous_model_integrates_exactly_to_each_communication_point() {
+    // The oscillator's RK4 over any split of [0, 3 ms] into substeps that
+    // meet the tick grid agrees with the whole-tick run to RK4's error.
+    let whole = instantiate::<Oscillator>(Kind::CoSimulation);
+    whole.initialize();
+    for k in 0..3 {
+        assert_eq!(whole.do_step(k as f64 * TS, TS), Status::Ok);
+    }
+    for h in [0.25e-3_f64, 0.7e-3, 1.3e-3, 1.5e-3] {
+        let f = instantiate::<Oscillator>(Kind::CoSimulation);
+        f.initialize();
+        let mut t: f64 = 0.0;
+        while t < 3e-3 - 1e-12 {
+            let step = h.min(3e-3 - t);
+            assert_eq!(f.do_step(t, step), Status::Ok, "{}", f.last_message());
+            t += step;
+        }
+        let time = f.instance().core.clock.time();
+        assert!((time - 3e-3).abs() < 1e-15, "h = {h}: at {time}");
+        assert!((f.real(X) - whole.real(X)).abs() < 1e-12, "h = {h}");
+        assert!((f.real(V) - whole.real(V)).abs() < 1e-9, "h = {h}");
+    }
+}
+
+#[test]
+fn a_step_below_round_off_changes_nothing_and_answers_ok() {
+    fn check<M: Model>(f: Fmu<M>, output: u32) {
+        assert_eq!(f.do_step(0.0, 10.0 * TS), Status::Ok);
+        let before = f.instance().core.clock;
+        let y = f.real(output);
+        assert_eq!(
+            f.do_step(0.01, 1.03e-13),
+            Status::Ok,
+            "OMSimulator's remainder"
+        );
+        assert_eq!(f.instance().core.clock, before);
+        assert_eq!(f.real(output), y);
+        assert_eq!(
+            f.do_step(0.01 + 1.03e-13, TS),
+            Status::Ok,
+            "the grid goes on"
+        );
+        assert_eq!(f.terminate(), Status::Ok);
+    }
+    check(cs_lag(), Y[0]);
+    let o = instantiate::<Oscillator>(Kind::CoSimulation);
+    o.initialize();
+    check(o, X);
 }
 
 #[test]
@@ -483,9 +553,7 @@ fn a_communication_point_other_than_the_instance_time_is_refused() {
     assert_eq!(f.do_step(0.0, TS), Status::Error, "repeats t = 0");
     let m = f.last_message();
     assert!(
-        m.contains(
-            "currentCommunicationPoint 0 s does not match the instance time 0.001 s (tick 1)"
-        ),
+        m.contains("currentCommunicationPoint 0 s does not match the instance time 0.001 s"),
         "{m}"
     );
     let f = cs_lag();
@@ -962,20 +1030,20 @@ fn serialized_states_of_other_models_builds_versions_or_truncated_are_rejected()
 // ---------------------------------------------------------------------------
 
 #[test]
-fn warnings_are_logged_only_when_their_category_is_on() {
+fn advisories_answer_ok_and_are_logged_only_when_their_category_is_on() {
     let f = cs_lag();
     assert_eq!(f.set_real(&[U[1]], &[2000.0]), Status::Ok);
     assert_eq!(
         f.do_step(0.0, TS),
-        Status::Warning,
-        "the status tells, logging or not"
+        Status::Ok,
+        "an advisory: nothing for the importer to act on"
     );
     assert!(f.messages().is_empty());
     assert_eq!(f.set_real(&[U[1]], &[0.0]), Status::Ok);
     assert_eq!(f.do_step(TS, TS), Status::Ok);
     assert_eq!(f.set_debug_logging(true, &["logStatusWarning"]), Status::Ok);
     assert_eq!(f.set_real(&[U[1]], &[-3000.0]), Status::Ok);
-    assert_eq!(f.do_step(2.0 * TS, 2.0 * TS), Status::Warning);
+    assert_eq!(f.do_step(2.0 * TS, 2.0 * TS), Status::Ok);
     let m = f.messages();
     assert_eq!(m.len(), 1, "once per excursion: {m:?}");
     assert_eq!(m[0].category, "logStatusWarning");

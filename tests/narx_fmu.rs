@@ -92,7 +92,7 @@ fn held_static_load_is_an_equilibrium_from_t0() {
     let mut fmu = started();
     let y0 = outputs(&fmu);
     for _ in 0..2000 {
-        fmu.step().unwrap();
+        fmu.step(NarxFmu::SAMPLE_TIME).unwrap();
     }
     let y = outputs(&fmu);
     for (a, b) in y0.iter().zip(&y) {
@@ -161,7 +161,7 @@ fn outputs_equal_the_library_closed_loop_and_rates_less_their_rest() {
     fmu.initialize().unwrap();
     for k in 0..steps {
         set_inputs(&mut fmu, &load(k));
-        fmu.step().unwrap();
+        fmu.step(NarxFmu::SAMPLE_TIME).unwrap();
         let y = outputs(&fmu);
         for (&(file, o, zero_at_rest), want) in nets.iter().zip(&want) {
             let (got, want) = (&y[o..o + 3], &want[3 * k..3 * k + 3]);
@@ -190,7 +190,7 @@ fn envelope_flag_drops_outside_training_range_and_warns_once() {
     assert_eq!(fmu.take_warning(), None);
     // 20 kN vertical: far beyond any racetrack load.
     fmu.set_real(vr("F_wc_z"), 20_000.0).unwrap();
-    fmu.step().unwrap();
+    fmu.step(NarxFmu::SAMPLE_TIME).unwrap();
     assert!(!fmu.get_boolean(0).unwrap());
     assert_eq!(
         fmu.take_warning(),
@@ -199,13 +199,13 @@ fn envelope_flag_drops_outside_training_range_and_warns_once() {
             value: 20_000.0
         })
     );
-    fmu.step().unwrap();
+    fmu.step(NarxFmu::SAMPLE_TIME).unwrap();
     assert_eq!(fmu.take_warning(), None, "one warning per excursion");
     fmu.set_real(vr("F_wc_z"), STATIC_F_WC_Z).unwrap();
-    fmu.step().unwrap();
+    fmu.step(NarxFmu::SAMPLE_TIME).unwrap();
     assert!(fmu.get_boolean(0).unwrap());
     fmu.set_real(vr("F_wc_z"), -5_000.0).unwrap();
-    fmu.step().unwrap();
+    fmu.step(NarxFmu::SAMPLE_TIME).unwrap();
     assert!(matches!(
         fmu.take_warning(),
         Some(Warning::OutsideEnvelope { name: "F_wc_z", .. })
@@ -217,7 +217,7 @@ fn fmu_state_round_trip_resumes_bit_identically() {
     let mut fmu = started();
     for k in 0..500 {
         set_inputs(&mut fmu, &load(k));
-        fmu.step().unwrap();
+        fmu.step(NarxFmu::SAMPLE_TIME).unwrap();
     }
     let mut bytes = Vec::new();
     fmu.serialize(&mut bytes);
@@ -225,7 +225,7 @@ fn fmu_state_round_trip_resumes_bit_identically() {
         (500..1000)
             .flat_map(|k| {
                 set_inputs(fmu, &load(k));
-                fmu.step().unwrap();
+                fmu.step(NarxFmu::SAMPLE_TIME).unwrap();
                 outputs(fmu)
             })
             .collect()
@@ -274,4 +274,33 @@ fn missing_corrupt_or_mismatched_weights_are_refused_by_file_and_fault() {
     let nan = a.replacen("\"b2\": [", "\"b2\": [NaN, ", 1);
     let m = refused(&[("a_wc.json", nan), ("F_lcas.json", f.clone())], "nan");
     assert!(m.contains("a_wc.json"), "{m}");
+}
+
+#[test]
+fn unconnected_from_its_start_values_it_is_a_car_at_rest_inside_the_envelope() {
+    // fmusim, OMSimulator and the Compliance Checker run an FMU unconnected
+    // from its start values: that must be a state the networks know.
+    let mut fmu = NarxFmu::instantiate(&shipped()).unwrap();
+    assert_eq!(fmu.get_real(vr("F_wc_z")).unwrap(), STATIC_F_WC_Z);
+    fmu.initialize().unwrap();
+    for _ in 0..2000 {
+        fmu.step(NarxFmu::SAMPLE_TIME).unwrap();
+        assert!(fmu.get_boolean(0).unwrap());
+        assert_eq!(fmu.take_warning(), None);
+    }
+    for name in ["a_wc_z", "v_wc_z"] {
+        let y = fmu.get_real(vr(name)).unwrap();
+        assert!(y.abs() < 1e-9, "{name} at rest: {y}");
+    }
+    // The strut carries the design spring force (864.3 N, PHYSICS.md T3),
+    // up to the F_lcas network's steady-state error there (848.7 N).
+    let f: f64 = ["F_lcas_x", "F_lcas_y", "F_lcas_z"]
+        .iter()
+        .map(|n| fmu.get_real(vr(n)).unwrap().powi(2))
+        .sum::<f64>()
+        .sqrt();
+    assert!((f - 864.3).abs() < 20.0, "{f}");
+    fmu.set_real(vr("F_wc_z"), 1000.0).unwrap();
+    fmu.reset();
+    assert_eq!(fmu.get_real(vr("F_wc_z")).unwrap(), STATIC_F_WC_Z, "reset");
 }

@@ -164,7 +164,7 @@ fn initialization_starts_at_static_equilibrium_of_the_initial_inputs() {
     assert_eq!(get(&m, "q_lca"), get(&m, "phi"));
     let z0 = get(&m, "r_wc_z");
     for _ in 0..500 {
-        m.step().unwrap();
+        m.step(PhysicsFmu::SAMPLE_TIME).unwrap();
     }
     assert!((get(&m, "r_wc_z") - z0).abs() < 1e-9, "drifted from rest");
     assert!(get(&m, "a_wc_z").abs() < 1e-6);
@@ -184,7 +184,7 @@ fn co_simulation_step_is_rk4_of_the_model_exchange_derivatives() {
     for k in 0..300 {
         set_inputs(&mut cs, k as f64 * STEP);
         set_inputs(&mut me, k as f64 * STEP);
-        cs.step().unwrap();
+        cs.step(PhysicsFmu::SAMPLE_TIME).unwrap();
         let mut x = [0.0; 4];
         me.get_states(&mut x);
         let next = rk4(x, STEP, |y| {
@@ -214,7 +214,7 @@ fn model_exchange_with_a_finer_integrator_agrees_with_co_simulation() {
     for k in 0..1000 {
         set_inputs(&mut cs, k as f64 * STEP);
         set_inputs(&mut me, k as f64 * STEP);
-        cs.step().unwrap();
+        cs.step(PhysicsFmu::SAMPLE_TIME).unwrap();
         for _ in 0..sub {
             let mut x = [0.0; 4];
             me.get_states(&mut x);
@@ -243,14 +243,14 @@ fn fmu_state_round_trip_is_bit_identical() {
     m.initialize().unwrap();
     for k in 0..200 {
         set_inputs(&mut m, k as f64 * STEP);
-        m.step().unwrap();
+        m.step(PhysicsFmu::SAMPLE_TIME).unwrap();
     }
     let mut bytes = Vec::new();
     m.serialize(&mut bytes);
     let run = |m: &mut PhysicsFmu| -> Vec<u64> {
         for k in 200..400 {
             set_inputs(m, k as f64 * STEP);
-            m.step().unwrap();
+            m.step(PhysicsFmu::SAMPLE_TIME).unwrap();
         }
         OUTPUT_NAMES.iter().map(|n| get(m, n).to_bits()).collect()
     };
@@ -292,7 +292,7 @@ fn unreachable_configuration_fails_the_step_and_keeps_the_state() {
     // Just inside the reachable range, moving fast towards its edge.
     let x = [limit - 2e-3, 80.0, 0.0, 0.0];
     m.set_states(&x).unwrap();
-    match m.step() {
+    match m.step(PhysicsFmu::SAMPLE_TIME) {
         Err(ModelError::Step(msg)) => assert!(msg.contains("loop closure failed"), "{msg}"),
         other => panic!("{other:?}"),
     }
@@ -339,7 +339,7 @@ fn outputs_change_with_an_input_only_where_their_dependencies_say() {
     m.initialize().unwrap();
     for k in 1..=50 {
         set_inputs(&mut m, k as f64 * STEP);
-        m.step().unwrap();
+        m.step(PhysicsFmu::SAMPLE_TIME).unwrap();
     }
     let outputs: Vec<&Variable> = PhysicsFmu::VARIABLES
         .iter()
@@ -371,4 +371,32 @@ fn outputs_change_with_an_input_only_where_their_dependencies_say() {
         da > 1.0,
         "200 N more upward load: a_wc_z rises by {da} m/s2"
     );
+}
+
+#[test]
+fn unconnected_from_its_start_values_the_wheel_sits_at_design_height() {
+    // The start values are the static design load (PHYSICS.md T3): an
+    // importer running the FMU unconnected sees a car at rest.
+    let mut m = instance();
+    for v in PhysicsFmu::VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Input)
+    {
+        assert_eq!(get(&m, v.name), v.start.unwrap(), "{}", v.name);
+    }
+    assert_eq!(get(&m, "F_wc_z"), 691.6);
+    m.initialize().unwrap();
+    let design_z = m.suspension().geometry.design_wheel_centre().z;
+    assert!((get(&m, "r_wc_z") - design_z).abs() < 0.2e-3);
+    assert!(get(&m, "q_lca").abs() < 1e-3);
+    for _ in 0..1000 {
+        m.step(PhysicsFmu::SAMPLE_TIME).unwrap();
+    }
+    assert!(
+        (get(&m, "r_wc_z") - design_z).abs() < 0.2e-3,
+        "stays at rest"
+    );
+    m.set_real(vr("F_wc_z"), 0.0).unwrap();
+    m.reset();
+    assert_eq!(get(&m, "F_wc_z"), 691.6, "reset restores the start values");
 }

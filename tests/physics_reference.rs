@@ -75,7 +75,7 @@ fn targets_follow_the_fmu_model_row_by_row() {
             assert_eq!(targets.column(name).unwrap()[k], v, "{name} at row {k}");
         }
         set(&mut fmu, k);
-        fmu.step().unwrap();
+        fmu.step(PhysicsFmu::SAMPLE_TIME).unwrap();
     }
     // Starts at rest: the loads are zero at t = 0, the wheel hangs at droop.
     assert!(targets.column("v_wc_z").unwrap()[0].abs() < 1e-12);

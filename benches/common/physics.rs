@@ -52,7 +52,7 @@ pub fn step(fmu: &mut PhysicsFmu, k: u64) {
     let phase = (k % 1000) as f64 * 1e-3 * 2.0 * PI;
     fmu.set_real(2, 691.6 + 300.0 * phase.sin()).unwrap();
     fmu.set_real(6, 0.005 * phase.cos()).unwrap();
-    fmu.step().unwrap();
+    fmu.step(PhysicsFmu::SAMPLE_TIME).unwrap();
     black_box((
         fmu.get_real(7).unwrap(),
         fmu.get_real(8).unwrap(),

@@ -15,6 +15,7 @@
 //! | FMI state ([`State::code`]) | u8 |
 //! | start time [s] | f64 |
 //! | tick count | u64 |
+//! | offset past the last tick [s] | f64 |
 //! | Model Exchange time [s] | f64 |
 //! | held inputs latched | u8 |
 //! | held Real inputs | u32 count + f64 each |
@@ -33,7 +34,7 @@ use super::state::{Interface, State};
 
 pub const MAGIC: [u8; 8] = *b"WBFMUST\0";
 /// Version of the record layout above (not of the model's own bytes).
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
 
 /// A saved state, handed to the host as an opaque `fmi2FMUstate`.
 #[derive(Clone)]
@@ -101,6 +102,7 @@ pub fn serialize<M: Model>(saved: &FmuState<M>) -> Vec<u8> {
     out.push(c.state.code());
     out.extend_from_slice(&c.clock.start().to_le_bytes());
     out.extend_from_slice(&c.clock.ticks().to_le_bytes());
+    out.extend_from_slice(&c.clock.offset().to_le_bytes());
     out.extend_from_slice(&c.time.to_le_bytes());
     out.push(u8::from(c.held.latched));
     put_len(&mut out, c.held.real.len());
@@ -262,11 +264,18 @@ pub fn deserialize<M: Model>(
         })?;
     let start = r.f64("start time")?;
     let ticks = r.u64("tick count")?;
+    let offset = r.f64("offset")?;
     let time = r.f64("time")?;
     if !start.is_finite() || !time.is_finite() {
         return Err(StateError::Invalid {
             field: "time",
             value: format!("start {start}, time {time}"),
+        });
+    }
+    if !(0.0..M::SAMPLE_TIME).contains(&offset) {
+        return Err(StateError::Invalid {
+            field: "offset",
+            value: offset.to_string(),
         });
     }
     let latched = flag("held inputs latched", r.u8("held inputs latched")?)?;
@@ -297,7 +306,7 @@ pub fn deserialize<M: Model>(
         core: Core {
             model,
             state,
-            clock: Clock::from_parts(M::SAMPLE_TIME, start, ticks),
+            clock: Clock::from_parts(M::SAMPLE_TIME, start, ticks, offset),
             time,
             held: HeldInputs {
                 real,

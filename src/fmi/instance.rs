@@ -142,44 +142,62 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    /// `fmi2DoStep`: `round(h / Ts)` model steps from the instance's own
-    /// tick count; refused unless `h` is a whole multiple and `t` is the
-    /// instance's time.
+    /// `fmi2DoStep` from the instance's own time `t` by any `h > 0`. A
+    /// sampled model fires a sample at each tick the step reaches and holds
+    /// its outputs between ticks; a continuous model integrates exactly to
+    /// `t + h`, in whole sample steps on the tick grid and shorter substeps
+    /// to and from a point between ticks. Whole multiples of the sample time
+    /// are whole sample steps, bit for bit as ever; a step below round-off
+    /// changes nothing.
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<Status, Fault> {
-        let n = self.core.clock.ticks_in(h)?;
-        self.core.clock.check_point(t)?;
-        let mut status = Status::Ok;
-        for _ in 0..n {
-            let t = self.core.clock.time();
+        let advance = self.core.clock.plan(t, h)?;
+        for _ in 0..advance.ticks {
             self.step_once()?;
-            status = status.max(self.report_warning(t));
         }
-        Ok(status)
+        let done = self.core.clock.offset();
+        if M::KIND != Kind::Sampled && advance.offset > done {
+            self.substep(advance.offset - done)?;
+        }
+        self.core.clock.set_offset(advance.offset);
+        Ok(Status::Ok)
     }
 
+    /// Up to the next sample tick: a sampled model's whole sample, a
+    /// continuous model's remainder of the tick from where the last
+    /// communication step ended.
     fn step_once(&mut self) -> Result<(), Fault> {
-        let clock = self.core.clock;
-        self.core.model.step().map_err(|e| {
-            Fault(format!(
-                "model step from t = {} s (tick {}) failed: {e}",
-                clock.time(),
-                clock.ticks()
-            ))
-        })?;
+        let t = self.core.clock.time();
+        let dt = match M::KIND {
+            Kind::Sampled => M::SAMPLE_TIME,
+            Kind::Continuous { .. } => M::SAMPLE_TIME - self.core.clock.offset(),
+        };
+        self.substep(dt)?;
         self.core.clock.advance();
+        self.report_advisory(t);
         Ok(())
     }
 
-    /// Log the model's pending warning (formatted only if its category is
+    /// Advance the model by `dt` from the instance's time (the clock is
+    /// the caller's to move).
+    fn substep(&mut self, dt: f64) -> Result<(), Fault> {
+        let clock = self.core.clock;
+        self.core.model.step(dt).map_err(|e| {
+            Fault(format!(
+                "model step from t = {} s (tick {}) by {dt} s failed: {e}",
+                clock.time(),
+                clock.ticks()
+            ))
+        })
+    }
+
+    /// Log the model's pending advisory (formatted only if its category is
     /// on), stamped with `t`, the start of the sample whose inputs raised
-    /// it; the call then answers fmi2Warning.
-    fn report_warning(&mut self, t: f64) -> Status {
-        match self.core.model.take_warning() {
-            Some(w) => {
-                self.log.warning(format_args!("t = {t} s: {w}"));
-                Status::Warning
-            }
-            None => Status::Ok,
+    /// it. An advisory never changes the status: fmusim and OMSimulator
+    /// abort on any non-OK status, and nothing here needs the importer to
+    /// act.
+    fn report_advisory(&mut self, t: f64) {
+        if let Some(w) = self.core.model.take_warning() {
+            self.log.warning(format_args!("t = {t} s: {w}"));
         }
     }
 
@@ -265,7 +283,6 @@ impl<M: Model> Instance<M> {
         if M::KIND != Kind::Sampled {
             return Ok(Status::Ok);
         }
-        let mut status = Status::Ok;
         let due = |s: &Self| s.core.clock.reached(s.core.time, s.core.clock.ticks() + 1);
         if due(self) {
             if !self.core.held.latched {
@@ -273,13 +290,11 @@ impl<M: Model> Instance<M> {
             }
             self.swap_inputs()?;
             while due(self) {
-                let t = self.core.clock.time();
                 if let Err(e) = self.step_once() {
                     // Inputs back as the host set them, then report.
                     self.swap_inputs()?;
                     return Err(e);
                 }
-                status = status.max(self.report_warning(t));
                 let (t, k) = (self.core.clock.time(), self.core.clock.ticks());
                 self.log
                     .event(format_args!("time event: sample tick {k} at t = {t} s"));
@@ -289,6 +304,6 @@ impl<M: Model> Instance<M> {
         }
         info.next_event_time_defined = FMI2_TRUE;
         info.next_event_time = self.core.clock.time_of(self.core.clock.ticks() + 1);
-        Ok(status)
+        Ok(Status::Ok)
     }
 }

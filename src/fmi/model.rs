@@ -74,11 +74,13 @@ pub struct Variable {
 }
 
 impl Variable {
-    /// A Real input (continuous, start 0, no `initial`, as FMI 2.0 requires).
+    /// A Real input (continuous, with a start value and no `initial`, as
+    /// FMI 2.0 requires).
     pub const fn input(
         name: &'static str,
         vr: u32,
         unit: &'static str,
+        start: f64,
         description: &'static str,
     ) -> Variable {
         Variable {
@@ -88,7 +90,7 @@ impl Variable {
             causality: Causality::Input,
             variability: Variability::Continuous,
             initial: None,
-            start: Some(0.0),
+            start: Some(start),
             unit: Some(unit),
             description,
             dependencies: None,
@@ -201,7 +203,8 @@ impl std::fmt::Display for ModelError {
 
 impl std::error::Error for ModelError {}
 
-/// A warning the model wants logged (category `logStatusWarning`). The model
+/// An advisory the model wants logged (category `logStatusWarning`; the call
+/// still answers fmi2OK, as nothing needs the importer to act). The model
 /// records it without formatting; the layer formats only when logging is on.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Warning {
@@ -229,8 +232,8 @@ pub trait Model: Sized + Send + Clone + 'static {
     const GUID: &'static str;
     /// One-paragraph description for the XML and the documentation.
     const DESCRIPTION: &'static str;
-    /// Sample time / internal step [s]; Co-Simulation steps must be whole
-    /// multiples of it.
+    /// Sample time / internal step [s]. Co-Simulation takes any step; whole
+    /// multiples of this one are whole model steps.
     const SAMPLE_TIME: f64 = 1e-3;
     const KIND: Kind;
     const VARIABLES: &'static [Variable];
@@ -266,9 +269,13 @@ pub trait Model: Sized + Send + Clone + 'static {
     /// (`fmi2ExitInitializationMode`).
     fn initialize(&mut self) -> Result<(), ModelError>;
 
-    /// Advance by exactly one `SAMPLE_TIME`, inputs held (Co-Simulation,
-    /// and the time event of a sampled model in Model Exchange).
-    fn step(&mut self) -> Result<(), ModelError>;
+    /// Advance by `dt` with the inputs held. A sampled model is only ever
+    /// asked for one whole sample, `dt = SAMPLE_TIME` (Co-Simulation, and
+    /// its time event in Model Exchange). A continuous model gets
+    /// `0 < dt <= SAMPLE_TIME`: whole sample steps on the tick grid, and
+    /// the shorter substeps that take a Co-Simulation step exactly to a
+    /// communication point between ticks.
+    fn step(&mut self, dt: f64) -> Result<(), ModelError>;
 
     /// Continuous models only: state vector, its setter, and derivatives.
     fn get_states(&self, _x: &mut [f64]) {}

@@ -24,8 +24,9 @@ pub enum State {
     /// Co-Simulation only.
     StepComplete = 1 << 4,
     Terminated = 1 << 5,
-    /// After any fmi2Error: only reading values, fmi2Reset, fmi2SetFMUstate
-    /// and fmi2FreeInstance remain (FMI 2.0.4 section 2.1.3).
+    /// After any fmi2Error: only reading values, fmi2Terminate, fmi2Reset,
+    /// fmi2SetFMUstate and fmi2FreeInstance remain (FMI 2.0.4 section
+    /// 2.1.3).
     Error = 1 << 6,
 }
 
@@ -164,9 +165,12 @@ pub const ENTER_INITIALIZATION_MODE: Call =
     call("fmi2EnterInitializationMode", &[Instantiated], None);
 pub const EXIT_INITIALIZATION_MODE: Call =
     call("fmi2ExitInitializationMode", &[InitializationMode], None);
+/// Also after an error: OMSimulator, fmusim and most masters call
+/// fmi2Terminate before fmi2FreeInstance whatever happened, and refusing it
+/// turns one reported error into a second one the user has to puzzle over.
 pub const TERMINATE: Call = call(
     "fmi2Terminate",
-    &[EventMode, ContinuousTimeMode, StepComplete],
+    &[EventMode, ContinuousTimeMode, StepComplete, Error],
     None,
 );
 pub const RESET: Call = call("fmi2Reset", ANY, None);

@@ -38,7 +38,7 @@ use crate::fmi::model::{
     concat, Causality, Initial, Kind, Model, ModelError, Resource, Unit, VarType, Variability,
     Variable, Warning,
 };
-use crate::interface::{HUB_INPUTS, HUB_INPUT_NAMES, SHARED_UNITS};
+use crate::interface::{HUB_INPUTS, HUB_INPUT_NAMES, HUB_INPUT_STARTS, SHARED_UNITS};
 
 /// The networks, in the order of [`NarxFmu::nets`].
 const NETWORKS: [Network; 3] = [
@@ -228,7 +228,7 @@ impl NarxFmu {
         ];
         Ok(NarxFmu {
             nets,
-            inputs: [0.0; N_INPUTS],
+            inputs: HUB_INPUT_STARTS,
             outputs: [0.0; 9],
             in_envelope: true,
             pending_warning: None,
@@ -284,7 +284,7 @@ impl Model for NarxFmu {
     }
 
     fn reset(&mut self) {
-        self.inputs = [0.0; N_INPUTS];
+        self.inputs = HUB_INPUT_STARTS;
         self.outputs = [0.0; 9];
         self.in_envelope = true;
         self.pending_warning = None;
@@ -337,7 +337,7 @@ impl Model for NarxFmu {
         Ok(())
     }
 
-    fn step(&mut self) -> Result<(), ModelError> {
+    fn step(&mut self, _dt: f64) -> Result<(), ModelError> {
         let inputs = self.inputs;
         for net in &mut self.nets {
             net.gather(&inputs);

@@ -25,7 +25,7 @@ use crate::fmi::model::{
     concat, Causality, Initial, Kind, Model, ModelError, Resource, Unit, VarType, Variability,
     Variable,
 };
-use crate::interface::{HUB_INPUTS, SHARED_UNITS};
+use crate::interface::{HUB_INPUTS, HUB_INPUT_STARTS, SHARED_UNITS};
 
 /// Name of the parameter file in the FMU's `resources/`.
 pub const RESOURCE_FILE: &str = "suspension.json";
@@ -213,9 +213,70 @@ const POSE: &[&str] = &["phi", "s"];
 const STRUT: &[&str] = &["phi", "phi_dot"];
 const LCA: &[&str] = &["phi"];
 
-/// The `ModelError` for a physics failure during a step or evaluation.
-fn step_error(e: super::PhysicsError) -> ModelError {
-    ModelError::Step(e.to_string())
+/// [s] Largest explicit Euler step at which Model Exchange stays stable:
+/// the rack actuator's double pole at 188 1/s and the heave mode's damping
+/// put the limit at 2 / 188 1/s = 10.6 ms; from 11 ms the test maneuvers
+/// diverge (`tests/physics_euler.rs`).
+pub const EULER_STABLE_STEP: f64 = 10e-3;
+
+/// [s] The explicit Euler step at which Model Exchange is also accurate
+/// (a_wc nMAE <= 0.025 against the 1 ms RK4 of Co-Simulation on the test
+/// maneuvers, three times that at 2 ms; `tests/physics_euler.rs`): the
+/// `DefaultExperiment` step size.
+pub const EULER_ACCURATE_STEP: f64 = 1e-3;
+
+/// The range of the mechanism: where its kinematic loops close, along each
+/// generalized coordinate with the other at design. A state beyond it is
+/// no suspension at all, and the usual way there is an importer's
+/// fixed-step solver taking too large a step, which the error then says.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct MechanismRange {
+    /// [rad] LCA angle at zero rack travel.
+    phi: (f64, f64),
+    /// [m] rack travel at design LCA angle.
+    s: (f64, f64),
+}
+
+impl MechanismRange {
+    /// Scan outward from design in small steps until the loop opens.
+    fn of(susp: &Suspension) -> MechanismRange {
+        let g = &susp.geometry;
+        let edge = |step: f64, limit: f64, closes: &dyn Fn(f64) -> bool| {
+            let mut x = 0.0;
+            while (x + step).abs() <= limit && closes(x + step) {
+                x += step;
+            }
+            x
+        };
+        let phi_closes = |phi: f64| g.pose(phi, 0.0).is_ok();
+        let s_closes = |s: f64| g.pose(0.0, s).is_ok();
+        MechanismRange {
+            phi: (edge(-1e-3, 4.0, &phi_closes), edge(1e-3, 4.0, &phi_closes)),
+            s: (edge(-1e-4, 0.5, &s_closes), edge(1e-4, 0.5, &s_closes)),
+        }
+    }
+
+    /// The first state outside the range, as a message naming it, its
+    /// value, the range and the likely cause.
+    fn fault(&self, x: &State) -> Option<String> {
+        let outside = |v: f64, (lo, hi): (f64, f64)| !(lo..=hi).contains(&v);
+        let (name, value, unit, (lo, hi)) = if outside(x.phi, self.phi) {
+            ("phi", x.phi, "rad", self.phi)
+        } else if outside(x.s, self.s) {
+            ("s", x.s, "m", self.s)
+        } else {
+            return None;
+        };
+        Some(format!(
+            "state {name} = {value} {unit} is outside the range of the mechanism, \
+            [{lo:.4}, {hi:.4}] {unit}, where its kinematic loops close; most likely the \
+            importer's solver step is too large for this model (explicit Euler is stable up to \
+            {stable} s and accurate at {accurate} s, the DefaultExperiment stepSize): use a step \
+            of at most {accurate} s or a variable-step solver",
+            stable = EULER_STABLE_STEP,
+            accurate = EULER_ACCURATE_STEP,
+        ))
+    }
 }
 
 /// Outputs and state derivative at the current state and inputs.
@@ -233,6 +294,7 @@ pub struct PhysicsFmu {
     /// restored into an instance with another suspension.
     fingerprint: u64,
     sd: SpringDamper,
+    range: MechanismRange,
     /// F_wc [N], M_wc [N m] in frame C, s_rack [m].
     inputs: [f64; N_INPUTS],
     state: State,
@@ -251,9 +313,10 @@ impl PhysicsFmu {
         });
         PhysicsFmu {
             sd: SpringDamper::of(&susp),
+            range: MechanismRange::of(&susp),
             susp: Arc::new(susp),
             fingerprint,
-            inputs: [0.0; N_INPUTS],
+            inputs: HUB_INPUT_STARTS,
             state: State::default(),
             cache: Cell::new(None),
         }
@@ -277,13 +340,24 @@ impl PhysicsFmu {
         if let Some(s) = self.cache.get() {
             return Ok(s);
         }
-        let ev = evaluate(&self.susp, &self.sd, &self.state, &self.loads()).map_err(step_error)?;
+        let ev = evaluate(&self.susp, &self.sd, &self.state, &self.loads())
+            .map_err(|e| self.physics_fault(e))?;
         let snap = Snapshot {
             outputs: Outputs::new(&self.susp, &ev).values(),
             derivative: [self.state.phi_dot, ev.phi_ddot, self.state.s_dot, ev.s_ddot],
         };
         self.cache.set(Some(snap));
         Ok(snap)
+    }
+
+    /// A physics failure at the current state: the range message when the
+    /// state has left the mechanism's range, the physics' own otherwise.
+    fn physics_fault(&self, e: super::PhysicsError) -> ModelError {
+        ModelError::Step(
+            self.range
+                .fault(&self.state)
+                .unwrap_or_else(|| e.to_string()),
+        )
     }
 
     fn read_f64(bytes: &[u8], i: usize) -> f64 {
@@ -304,7 +378,9 @@ impl Model for PhysicsFmu {
         Kane's equation with the mass and inertia of carrier, UCA, LCA, tie rod and rack, linear \
         spring/damper with bump and rebound stops, 30 Hz rack actuator, RK4 at 1 ms. Hub loads in the \
         wheel-carrier frame; outputs in the chassis frame (ISO 8855). Starts at static equilibrium for \
-        the initial inputs. Geometry from resources/suspension.json.";
+        the initial inputs. Geometry from resources/suspension.json. Model Exchange under a \
+        fixed-step explicit Euler solver: stable up to a 0.01 s step, accurate at 0.001 s (the \
+        DefaultExperiment stepSize).";
     const KIND: Kind = Kind::Continuous { n_states: 4 };
     const STATE_VERSION: u32 = 1;
     const RESOURCES: &'static [Resource] = &[Resource {
@@ -322,7 +398,7 @@ impl Model for PhysicsFmu {
 
     fn reset(&mut self) {
         self.sd = SpringDamper::of(&self.susp);
-        self.inputs = [0.0; N_INPUTS];
+        self.inputs = HUB_INPUT_STARTS;
         self.state = State::default();
         self.cache.set(None);
     }
@@ -409,9 +485,9 @@ impl Model for PhysicsFmu {
         Ok(())
     }
 
-    fn step(&mut self) -> Result<(), ModelError> {
-        self.state = integrator::step(&self.susp, &self.sd, &self.state, &self.loads())
-            .map_err(step_error)?;
+    fn step(&mut self, dt: f64) -> Result<(), ModelError> {
+        self.state = integrator::step_by(&self.susp, &self.sd, &self.state, &self.loads(), dt)
+            .map_err(|e| self.physics_fault(e))?;
         self.cache.set(None);
         Ok(())
     }
@@ -442,7 +518,7 @@ impl Model for PhysicsFmu {
 
     fn derivatives(&mut self, dx: &mut [f64]) -> Result<(), ModelError> {
         let d = state_derivative(&self.susp, &self.sd, &self.state, &self.loads())
-            .map_err(step_error)?;
+            .map_err(|e| self.physics_fault(e))?;
         for (dst, src) in dx.iter_mut().zip(d) {
             *dst = src;
         }

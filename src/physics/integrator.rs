@@ -46,7 +46,19 @@ pub fn step(
     x: &State,
     u: &Inputs,
 ) -> Result<State, PhysicsError> {
-    rk4(x.to_array(), STEP, |y| {
+    step_by(susp, sd, x, u, STEP)
+}
+
+/// Advance the suspension by `h <= STEP` [s] with inputs `u` held: the
+/// shorter substep that ends a Co-Simulation step between ticks.
+pub fn step_by(
+    susp: &Suspension,
+    sd: &SpringDamper,
+    x: &State,
+    u: &Inputs,
+    h: f64,
+) -> Result<State, PhysicsError> {
+    rk4(x.to_array(), h, |y| {
         state_derivative(susp, sd, &State::from_array(*y), u)
     })
     .map(State::from_array)

@@ -75,10 +75,10 @@ def test_do_step_before_initialization_is_refused_naming_function_and_state(fmu)
     s.freeInstance()
 
 
-def test_non_multiple_step_is_refused_with_a_message(fmu):
+def test_non_positive_step_is_refused_with_a_message(fmu):
     s, log = started(fmu)
-    expect_error(lambda: s.doStep(0.0, 1.5 * fmu.sample_time), log, "fmi2DoStep")
-    assert any("multiple" in m for _, _, m in log.messages), log.text()
+    expect_error(lambda: s.doStep(0.0, -fmu.sample_time), log, "fmi2DoStep")
+    assert any("must be > 0" in m for _, _, m in log.messages), log.text()
     s.freeInstance()
 
 

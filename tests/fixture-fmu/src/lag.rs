@@ -201,7 +201,7 @@ impl Model for Lag {
         Ok(())
     }
 
-    fn step(&mut self) -> Result<(), ModelError> {
+    fn step(&mut self, _dt: f64) -> Result<(), ModelError> {
         let channels = self.u.iter().zip(self.y.iter_mut()).zip(&mut self.outside);
         for (((&u, y), was_outside), name) in channels.zip(U) {
             let outside = u.abs() > self.p.u_max;

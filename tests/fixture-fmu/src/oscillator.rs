@@ -206,8 +206,7 @@ impl Model for Oscillator {
         Ok(())
     }
 
-    fn step(&mut self) -> Result<(), ModelError> {
-        let h = Self::SAMPLE_TIME;
+    fn step(&mut self, h: f64) -> Result<(), ModelError> {
         let (x, v) = (self.x, self.v);
         let (k1x, k1v) = (v, self.acceleration(x, v));
         let (k2x, k2v) = (
