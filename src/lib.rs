@@ -3,11 +3,13 @@
 //!
 //! - [`physics`]: the multibody reference model (ground truth).
 //! - [`maneuvers`]: full-vehicle maneuver generator producing wheel-hub loads.
+//! - [`excitation`]: identification signals over the whole hub-load envelope.
 //! - [`narx`]: the NARX network and its trainer (narxnet / trainbr / trainlm).
 //! - [`fmi`]: the generic FMI 2.0 layer both FMUs stand on.
 //! - [`data`]: the 1 kHz CSV files that connect the stages.
 
 pub mod data;
+pub mod excitation;
 pub mod fmi;
 pub mod interface;
 pub mod maneuvers;

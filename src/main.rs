@@ -25,6 +25,10 @@ enum Command {
     Train(cli::train::TrainArgs),
     /// Generate the hub-load CSVs and plots of the 12 events
     Maneuvers(cli::maneuvers::Args),
+    /// Identification signals over the hub-load envelope: `excitation_<kind>.csv`.
+    Excitation(cli::excitation::Args),
+    /// Share of the hub-load envelope that maneuver files cover.
+    Coverage(cli::coverage::Args),
     /// Hyperparameter grid search over N, n_u, n_y, activation, algorithm.
     Search(cli::search::SearchArgs),
 }
@@ -35,5 +39,7 @@ fn main() -> anyhow::Result<()> {
         Command::Train(args) => cli::train::run(args),
         Command::Maneuvers(args) => cli::maneuvers::run(args),
         Command::Search(args) => cli::search::run(args),
+        Command::Excitation(args) => cli::excitation::run(args),
+        Command::Coverage(args) => cli::coverage::run(args),
     }
 }

@@ -1,5 +1,7 @@
 //! One module per `wishbone` subcommand.
 
+pub mod coverage;
+pub mod excitation;
 pub mod maneuvers;
 pub mod reference;
 pub mod search;

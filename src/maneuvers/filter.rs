@@ -18,8 +18,13 @@ pub struct LowPass {
 impl LowPass {
     /// A filter for samples `h` [s] apart.
     pub fn new(h: f64) -> Self {
+        Self::with_tau(h, TAU)
+    }
+
+    /// A filter for samples `h` [s] apart with time constant `tau` [s].
+    pub fn with_tau(h: f64, tau: f64) -> Self {
         LowPass {
-            alpha: 1.0 - (-h / TAU).exp(),
+            alpha: 1.0 - (-h / tau).exp(),
             y: None,
         }
     }

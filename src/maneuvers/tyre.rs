@@ -178,6 +178,42 @@ impl Tyre {
         magic(f.b_y, self.c.pcy1, f.d_y, f.e_y, alpha)
     }
 
+    /// [m] pneumatic trail at the equivalent slip angle `alpha_eq` and the
+    /// slip angle `alpha` [rad], load `f_z` [N]: positive behind the contact
+    /// centre at small slip, turning negative near saturation (M_z = -t F_y).
+    pub fn pneumatic_trail(&self, alpha_eq: f64, alpha: f64, f_z: f64) -> f64 {
+        let c = &self.c;
+        let b_t = c.qbz1 / c.lmuy;
+        let d_t = f_z * (c.r0 / c.fnomin) * c.qdz1;
+        d_t * (c.qcz1 * (b_t * alpha_eq).atan()).cos() * alpha.cos()
+    }
+
+    /// [rad] slip angle (>= 0) on the rising branch of the pure lateral
+    /// curve at which F_y reaches the share `rho` (clamped to [0, 1]) of its
+    /// peak mu_y F_z at load `f_z` [N]. The excitation signals use it to give
+    /// a commanded force the aligning torque a tyre would add to it.
+    pub fn slip_angle_at_utilisation(&self, rho: f64, f_z: f64) -> f64 {
+        let f = self.factors(f_z);
+        let c = self.c.pcy1;
+        // D sin(C atan(phi)) = rho D on the rising branch (C atan(phi) <= pi/2),
+        // and phi(x) = B x - E (B x - atan(B x)) increases in x for E < 1.
+        let target = (rho.clamp(0.0, 1.0).asin() / c).tan();
+        let phi = |x: f64| {
+            let bx = f.b_y * x;
+            bx - f.e_y * (bx - bx.atan())
+        };
+        let (mut lo, mut hi) = (0.0, target / (f.b_y * (1.0 - f.e_y.max(0.0))));
+        for _ in 0..80 {
+            let mid = 0.5 * (lo + hi);
+            if phi(mid) < target {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        0.5 * (lo + hi)
+    }
+
     /// Combined-slip forces and moments at slip ratio `kappa`, slip angle
     /// `alpha` [rad], load `f_z` [N] and wheel spin rate `omega` [rad/s]
     /// (only its sign matters, for the rolling resistance).
@@ -202,10 +238,7 @@ impl Tyre {
         let alpha_eq = (alpha * alpha + ratio * ratio * kappa * kappa)
             .sqrt()
             .copysign(alpha);
-        let b_t = c.qbz1 / c.lmuy;
-        let d_t = f_z * (c.r0 / c.fnomin) * c.qdz1;
-        let trail = d_t * (c.qcz1 * (b_t * alpha_eq).atan()).cos() * alpha.cos();
-        let m_z = -trail * f_y;
+        let m_z = -self.pneumatic_trail(alpha_eq, alpha, f_z) * f_y;
 
         // Rolling resistance opposes the rolling direction, smoothed
         // through zero spin so the wheel ODE stays Lipschitz.
@@ -268,6 +301,22 @@ mod tests {
         assert!((peak - d).abs() / d < 1e-4, "peak {peak}, D {d}");
         let k = t.slip_stiffness(f_z);
         assert!((k - 55.08 * 654.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn slip_angle_at_utilisation_inverts_the_lateral_curve() {
+        let t = Tyre::default();
+        for f_z in [150.0, 654.0, 2000.0] {
+            let d = t.mu_y(f_z) * f_z;
+            for rho in [0.0, 0.1, 0.5, 0.9, 1.0] {
+                let alpha = t.slip_angle_at_utilisation(rho, f_z);
+                let f_y = t.fy_pure(alpha, f_z);
+                assert!(
+                    (f_y - rho * d).abs() < 1e-6 * d,
+                    "Fz {f_z} rho {rho}: {f_y}"
+                );
+            }
+        }
     }
 
     #[test]
