@@ -20,7 +20,8 @@ pub struct DataArgs {
     /// Directory with `<name>.csv` and `<name>.targets.csv`.
     #[arg(long, default_value = "target/data")]
     pub data: PathBuf,
-    /// Output vector: `a_wc`, `F_lcas`, `v_wc` (its `_x`, `_y`, `_z` columns).
+    /// Output: a vector `a_wc`, `F_lcas`, `v_wc`, `r_wc` (its `_x`, `_y`, `_z`
+    /// columns) or a scalar target such as `q_lca`.
     #[arg(long)]
     pub output: String,
     /// Maneuver names to train on, comma separated.

@@ -4,6 +4,7 @@
 use std::path::{Path, PathBuf};
 
 use crate::data::{read_csv, read_csv_any, DataError, MANEUVER_HEADER};
+use crate::physics::outputs::OUTPUT_NAMES;
 
 use super::procedure::TrainingData;
 
@@ -31,12 +32,16 @@ pub enum DatasetError {
     NoFiles,
 }
 
-/// The output channels of an output vector name: `a_wc` means `a_wc_x`,
-/// `a_wc_y`, `a_wc_z`.
-pub fn output_columns(vector: &str) -> Vec<String> {
+/// The output channels of an output name: a vector (`a_wc` means `a_wc_x`,
+/// `a_wc_y`, `a_wc_z`) or a scalar target column (`q_lca`, the generalized
+/// coordinate the thesis' outlook proposes to learn).
+pub fn output_columns(name: &str) -> Vec<String> {
+    if OUTPUT_NAMES.contains(&name) {
+        return vec![name.to_string()];
+    }
     ["x", "y", "z"]
         .iter()
-        .map(|c| format!("{vector}_{c}"))
+        .map(|c| format!("{name}_{c}"))
         .collect()
 }
 
