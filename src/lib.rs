@@ -3,12 +3,14 @@
 //!
 //! - [`physics`]: the multibody reference model (ground truth).
 //! - [`maneuvers`]: full-vehicle maneuver generator producing wheel-hub loads.
+//! - [`generalization`]: an independent second hub-load source, never trained on.
 //! - [`narx`]: the NARX network and its trainer (narxnet / trainbr / trainlm).
 //! - [`fmi`]: the generic FMI 2.0 layer both FMUs stand on.
 //! - [`data`]: the 1 kHz CSV files that connect the stages.
 
 pub mod data;
 pub mod fmi;
+pub mod generalization;
 pub mod interface;
 pub mod maneuvers;
 pub mod narx;

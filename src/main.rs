@@ -25,6 +25,8 @@ enum Command {
     Train(cli::train::TrainArgs),
     /// Generate the hub-load CSVs and plots of the 12 events
     Maneuvers(cli::maneuvers::Args),
+    /// Generate the generalization suite: independent hub loads the trainer never sees
+    Generalization(cli::generalization::Args),
     /// Hyperparameter grid search over N, n_u, n_y, activation, algorithm.
     Search(cli::search::SearchArgs),
 }
@@ -34,6 +36,7 @@ fn main() -> anyhow::Result<()> {
         Command::Reference(args) => cli::reference::run(args),
         Command::Train(args) => cli::train::run(args),
         Command::Maneuvers(args) => cli::maneuvers::run(args),
+        Command::Generalization(args) => cli::generalization::run(args),
         Command::Search(args) => cli::search::run(args),
     }
 }

@@ -1,5 +1,6 @@
 //! One module per `wishbone` subcommand.
 
+pub mod generalization;
 pub mod maneuvers;
 pub mod reference;
 pub mod search;
