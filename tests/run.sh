@@ -41,9 +41,10 @@ echo "== FMUs: target/fmu/ (shipped) and target/fmu-fixture/ (test-only fixture)
 cargo run --release -q -p fmu-build
 cargo run --release -q -p fmu-build -- --fixture
 
-echo "== maneuver hub loads and physics targets (target/data/), for the comparison"
+echo "== maneuver hub loads and physics targets (target/data/), the generalization suite (target/data/generalization/), for the comparisons"
 cargo build --release -q --bin wishbone
 target/release/wishbone maneuvers --out target/data --no-plots
+target/release/wishbone generalization --out target/data/generalization --no-plots
 maneuvers=()
 for f in target/data/*.csv; do
     [[ "$f" == *.targets.csv ]] || maneuvers+=("$f")

@@ -1,4 +1,4 @@
-"""Run WishboneNarx and WishbonePhysics through fmpy on every test maneuver.
+"""Run WishboneNarx and WishbonePhysics through fmpy on every maneuver of a suite.
 
 Both FMUs get the same maneuver CSV (its header is the FMU input names) in
 Co-Simulation with 1 ms communication steps, as a HIL rig or Simulink would
@@ -7,10 +7,17 @@ outputs against it like thesis Table 5-2 (nMAE, first second skipped), and
 also from t = 0, where our equilibrium-initialised delay states should not
 need the skip.
 
-    python tests/fmpy/compare.py [--data target/data] [--fmu target/fmu]
-                                 [--out target/report] [maneuver ...]
+Two suites: `thesis` (the 11 test maneuvers of thesis Table 5-2 in
+target/data, thesis figures beside ours) and `generalization` (the
+independent events of `wishbone generalization` in
+target/data/generalization, which the trainer never sees; no thesis
+column, the thesis has none).
 
-Writes `table.md`, `results.json` and one PNG per maneuver into `--out`.
+    python tests/fmpy/compare.py [--suite thesis|generalization] [--data DIR]
+                                 [--fmu target/fmu] [--out DIR] [maneuver ...]
+
+Writes `table.md`, `results.json` and one PNG per maneuver into `--out`
+(default target/report/ and target/report/generalization/).
 """
 
 from __future__ import annotations
@@ -18,6 +25,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -42,19 +50,73 @@ MANEUVERS = [
 #: Output vectors compared, each with its three components.
 VECTORS = ["a_wc", "F_lcas", "v_wc"]
 
-#: Thesis Table 5-2 (nMAE, first second skipped): a_wc, F_lcas, v_wc.
+#: Thesis Table 5-2 (nMAE, first second skipped), per maneuver and vector.
 THESIS = {
-    "road_profile": (0.0857, 0.0181, 0.484),
-    "acceleration_1": (0.0566, 0.0167, 0.415),
-    "acceleration_2": (0.0160, 0.0059, 0.452),
-    "braking_1": (0.0437, 0.0046, 0.343),
-    "braking_2": (0.0171, 0.0036, 0.384),
-    "step_steer_1": (0.519, 0.0036, 0.388),
-    "step_steer_2": (0.340, 0.0055, 0.384),
-    "dlc_30": (0.0025, 0.0049, 0.542),
-    "dlc_50": (0.0049, 0.0039, 0.255),
-    "dlc_70": (0.0825, 0.0039, 0.522),
-    "dlc_100": (0.133, 0.0068, 0.887),
+    name: dict(zip(VECTORS, figures))
+    for name, figures in {
+        "road_profile": (0.0857, 0.0181, 0.484),
+        "acceleration_1": (0.0566, 0.0167, 0.415),
+        "acceleration_2": (0.0160, 0.0059, 0.452),
+        "braking_1": (0.0437, 0.0046, 0.343),
+        "braking_2": (0.0171, 0.0036, 0.384),
+        "step_steer_1": (0.519, 0.0036, 0.388),
+        "step_steer_2": (0.340, 0.0055, 0.384),
+        "dlc_30": (0.0025, 0.0049, 0.542),
+        "dlc_50": (0.0049, 0.0039, 0.255),
+        "dlc_70": (0.0825, 0.0039, 0.522),
+        "dlc_100": (0.133, 0.0068, 0.887),
+    }.items()
+}
+
+#: The events of `wishbone generalization` (src/generalization/events.rs,
+#: `EVENTS`): another car, tyre law, driver and roads than the maneuvers.
+GENERALIZATION = [
+    "slalom_60",
+    "brake_in_turn",
+    "cleats_30",
+    "potholes_40",
+    "kerb_strike",
+    "iso_c_30",
+    "iso_c_50",
+    "iso_c_80",
+    "iso_d_15",
+    "iso_d_20",
+    "iso_d_30",
+    "random_combined",
+]
+
+
+@dataclass(frozen=True)
+class Suite:
+    """A set of maneuver CSVs scored together into one table."""
+
+    title: str
+    data: Path
+    out: Path
+    maneuvers: list[str]
+    #: reference nMAE (from 1 s) per maneuver and vector, shown beside ours
+    reference: dict | None
+    #: the command that writes the CSVs
+    generate: str
+
+
+SUITES = {
+    "thesis": Suite(
+        title="nMAE per test maneuver",
+        data=ROOT / "target" / "data",
+        out=ROOT / "target" / "report",
+        maneuvers=MANEUVERS,
+        reference=THESIS,
+        generate="cargo run --release -- maneuvers",
+    ),
+    "generalization": Suite(
+        title="nMAE per generalization event (never trained on)",
+        data=ROOT / "target" / "data" / "generalization",
+        out=ROOT / "target" / "report" / "generalization",
+        maneuvers=GENERALIZATION,
+        reference=None,
+        generate="cargo run --release -- generalization",
+    ),
 }
 
 #: Seconds skipped by the thesis' evaluation.
@@ -140,6 +202,7 @@ def compare(name: str, data: Path, fmu_dir: Path, out: Path) -> dict:
         "from_1s": score(physics, narx, SKIP),
         "from_0s": score(physics, narx, 0.0),
         "in_envelope_fraction": float(np.mean(narx["in_envelope"])),
+        "reference_finite": bool(all(np.all(np.isfinite(physics[n])) for n in outputs)),
     }
     plot(name, physics, narx, out / f"{name}.png")
     return result
@@ -171,10 +234,12 @@ def plot(name: str, physics: np.ndarray, narx: np.ndarray, path: Path) -> None:
     plt.close(fig)
 
 
-def table(results: list[dict]) -> str:
-    """Markdown in the shape of thesis Table 5-2, thesis figures beside ours."""
+def table(results: list[dict], suite: Suite) -> str:
+    """Markdown in the shape of thesis Table 5-2, the suite's reference
+    figures (if it has any) beside ours; one column group per vector."""
+    ref = suite.reference
     lines = [
-        "# WishboneNarx vs WishbonePhysics — nMAE per test maneuver",
+        f"# WishboneNarx vs WishbonePhysics — {suite.title}",
         "",
         "Generated by `python tests/fmpy/compare.py`: both FMUs run through fmpy",
         "(Co-Simulation, 1 ms) on each maneuver CSV; the physics FMU is the",
@@ -182,88 +247,85 @@ def table(results: list[dict]) -> str:
         "x, y, z (thesis eq. 4-6), R2 likewise; a component whose reference is",
         "constant (F_lcas_x here: the strut moves in the y-z plane) has neither.",
         "",
-        "## From t = 1 s (thesis method), thesis Table 5-2 beside ours",
+        "## From t = 1 s (thesis method)" + (", thesis Table 5-2 beside ours" if ref else ""),
         "",
-        "| maneuver | a_wc | thesis | F_lcas | thesis | v_wc | thesis |",
-        "|---|---|---|---|---|---|---|",
     ]
+
+    def row(name: str, cells: list[str]) -> str:
+        return f"| {name} | " + " | ".join(cells) + " |"
+
+    def header(cells: list[str]) -> list[str]:
+        return [row("maneuver", cells), "|---" * (len(cells) + 1) + "|"]
+
+    def nmae(r: dict, key: str, v: str) -> str:
+        return f"{r[key][v]['nmae_overall']:.4f}"
+
+    lines += header([c for v in VECTORS for c in ([v, "thesis"] if ref else [v])])
     for r in results:
-        s = r["from_1s"]
-        th = [f"{v:.4f}" for v in THESIS[r["maneuver"]]] if r["maneuver"] in THESIS else ["–"] * 3
-        lines.append(
-            f"| {r['maneuver']} "
-            f"| {s['a_wc']['nmae_overall']:.4f} | {th[0]} "
-            f"| {s['F_lcas']['nmae_overall']:.4f} | {th[1]} "
-            f"| {s['v_wc']['nmae_overall']:.4f} | {th[2]} |"
-        )
-    lines += [
-        "",
-        "## From t = 0 (no skipped second)",
-        "",
-        "| maneuver | a_wc nMAE | F_lcas nMAE | v_wc nMAE | a_wc R2 | F_lcas R2 | v_wc R2 | in envelope |",
-        "|---|---|---|---|---|---|---|---|",
-    ]
+        cells = []
+        for v in VECTORS:
+            cells.append(nmae(r, "from_1s", v))
+            if ref:
+                cells.append(f"{ref[r['maneuver']][v]:.4f}" if r["maneuver"] in ref else "–")
+        lines.append(row(r["maneuver"], cells))
+    lines += ["", "## From t = 0 (no skipped second)", ""]
+    lines += header(
+        [f"{v} nMAE" for v in VECTORS] + [f"{v} R2" for v in VECTORS] + ["in envelope"]
+    )
     for r in results:
         s = r["from_0s"]
         lines.append(
-            f"| {r['maneuver']} "
-            f"| {s['a_wc']['nmae_overall']:.4f} | {s['F_lcas']['nmae_overall']:.4f} "
-            f"| {s['v_wc']['nmae_overall']:.4f} "
-            f"| {s['a_wc']['r2']:.5f} | {s['F_lcas']['r2']:.5f} | {s['v_wc']['r2']:.5f} "
-            f"| {100 * r['in_envelope_fraction']:.1f} % |"
+            row(
+                r["maneuver"],
+                [nmae(r, "from_0s", v) for v in VECTORS]
+                + [f"{s[v]['r2']:.5f}" for v in VECTORS]
+                + [f"{100 * r['in_envelope_fraction']:.1f} %"],
+            )
         )
-    lines += [
-        "",
-        "## Per component, from t = 0",
-        "",
-        "| maneuver | a_wc x | a_wc y | a_wc z | F_lcas x | F_lcas y | F_lcas z |",
-        "|---|---|---|---|---|---|---|",
-    ]
+    lines += ["", "## Per component, from t = 0", ""]
+    lines += header([f"{v} {c}" for v in VECTORS for c in "xyz"])
     for r in results:
-        a, f = r["from_0s"]["a_wc"]["nmae"], r["from_0s"]["F_lcas"]["nmae"]
-        lines.append(
-            f"| {r['maneuver']} | "
-            + " | ".join(f"{a[c]:.4f}" for c in "xyz")
-            + " | "
-            + " | ".join(f"{f[c]:.4f}" for c in "xyz")
-            + " |"
-        )
+        s = r["from_0s"]
+        lines.append(row(r["maneuver"], [f"{s[v]['nmae'][c]:.4f}" for v in VECTORS for c in "xyz"]))
     return "\n".join(lines) + "\n"
 
 
-def run(data: Path, fmu_dir: Path, out: Path, names: list[str]) -> list[dict]:
+def run(
+    data: Path, fmu_dir: Path, out: Path, names: list[str], suite: Suite = SUITES["thesis"]
+) -> list[dict]:
     out.mkdir(parents=True, exist_ok=True)
     missing = [n for n in names if not (data / f"{n}.csv").is_file()]
     if missing:
         raise FileNotFoundError(
-            f"{data}: no maneuver CSV for {', '.join(missing)} "
-            "(run `cargo run --release -- maneuvers` first)"
+            f"{data}: no maneuver CSV for {', '.join(missing)} (run `{suite.generate}` first)"
         )
     results = [compare(n, data, fmu_dir, out) for n in names]
-    (out / "table.md").write_text(table(results))
+    (out / "table.md").write_text(table(results, suite))
     (out / "results.json").write_text(json.dumps(results, indent=2) + "\n")
     return results
 
 
 def main(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--data", type=Path, default=ROOT / "target" / "data")
+    parser.add_argument("--suite", choices=sorted(SUITES), default="thesis")
+    parser.add_argument("--data", type=Path, help="maneuver CSVs (default: the suite's)")
     parser.add_argument("--fmu", type=Path, default=ROOT / "target" / "fmu")
-    parser.add_argument("--out", type=Path, default=ROOT / "target" / "report")
+    parser.add_argument("--out", type=Path, help="report directory (default: the suite's)")
     parser.add_argument(
         "maneuvers",
         nargs="*",
-        default=MANEUVERS,
-        help="maneuver names (<data>/<name>.csv); any file of the maneuver format works, "
-        "the thesis column is filled for the 11 thesis maneuvers",
+        help="maneuver names (<data>/<name>.csv; default: the suite's); any file of the "
+        "maneuver format works, the thesis column is filled for the 11 thesis maneuvers",
     )
     args = parser.parse_args(argv)
+    suite = SUITES[args.suite]
+    out = args.out or suite.out
     try:
-        run(args.data, args.fmu, args.out, args.maneuvers)
+        run(args.data or suite.data, args.fmu, out, args.maneuvers or suite.maneuvers, suite)
     except FileNotFoundError as e:
         print(f"compare.py: {e}", file=sys.stderr)
         return 2
-    print((args.out / "table.md").read_text())
+    print((out / "table.md").read_text())
     return 0
 
 
