@@ -29,6 +29,8 @@ enum Command {
     Excitation(cli::excitation::Args),
     /// Share of the hub-load envelope that maneuver files cover.
     Coverage(cli::coverage::Args),
+    /// Generate the generalization suite: independent hub loads the trainer never sees
+    Generalization(cli::generalization::Args),
     /// Hyperparameter grid search over N, n_u, n_y, activation, algorithm.
     Search(cli::search::SearchArgs),
 }
@@ -38,6 +40,7 @@ fn main() -> anyhow::Result<()> {
         Command::Reference(args) => cli::reference::run(args),
         Command::Train(args) => cli::train::run(args),
         Command::Maneuvers(args) => cli::maneuvers::run(args),
+        Command::Generalization(args) => cli::generalization::run(args),
         Command::Search(args) => cli::search::run(args),
         Command::Excitation(args) => cli::excitation::run(args),
         Command::Coverage(args) => cli::coverage::run(args),

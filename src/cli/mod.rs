@@ -2,6 +2,7 @@
 
 pub mod coverage;
 pub mod excitation;
+pub mod generalization;
 pub mod maneuvers;
 pub mod reference;
 pub mod search;
