@@ -3,7 +3,7 @@
   fmiVersion="2.0"
   modelName="WishboneNarx"
   guid="{4b059de6-9f8a-44e7-a26c-ebf3694e391e}"
-  description="Closed-loop NARX surrogate of the front-left double-wishbone suspension (chassis fixed): one network for the wheel-centre acceleration a_wc and one for the strut force on the lower control arm F_lcas and one for the wheel-centre velocity v_wc, trained with Bayesian-regularised Levenberg-Marquardt on the physics model (WishbonePhysics). Sampled at 1 ms; delay states start at the network equilibrium for the initial inputs. Weights from resources/a_wc.json, resources/F_lcas.json and resources/v_wc.json."
+  description="Closed-loop NARX surrogate of the front-left double-wishbone suspension (chassis fixed), with the outputs of WishbonePhysics: one network each for the wheel-centre acceleration a_wc, the strut force on the lower control arm F_lcas, the wheel-centre velocity v_wc and the LCA angle q_lca, trained with Bayesian-regularised Levenberg-Marquardt on the physics model (WishbonePhysics); r_wc, l_sd, toe and camber from q_lca and the rack travel through the exact kinematics. Sampled at 1 ms; delay states start at the network equilibrium for the initial inputs. Weights from resources/a_wc.json, resources/F_lcas.json, resources/v_wc.json and resources/q_lca.json, geometry from resources/suspension.json."
   generationTool="Wishbone 0.1.0"
   variableNamingConvention="flat"
   numberOfEventIndicators="0">
@@ -43,6 +43,9 @@
     </Unit>
     <Unit name="m/s2">
       <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -119,7 +122,35 @@
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 17 -->
-    <ScalarVariable name="in_envelope" valueReference="0" causality="output" variability="discrete" initial="calculated" description="False while any input lies outside the range seen in training (outputs are extrapolated)">
+    <ScalarVariable name="r_wc_x" valueReference="16" causality="output" variability="discrete" initial="calculated" description="Wheel-centre position, chassis frame x (design 0; q_lca network through the exact kinematics)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 18 -->
+    <ScalarVariable name="r_wc_y" valueReference="17" causality="output" variability="discrete" initial="calculated" description="Wheel-centre position, chassis frame y (design 0.6061; q_lca network through the exact kinematics)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 19 -->
+    <ScalarVariable name="r_wc_z" valueReference="18" causality="output" variability="discrete" initial="calculated" description="Wheel-centre position, chassis frame z (design 0.1999; q_lca network through the exact kinematics)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 20 -->
+    <ScalarVariable name="q_lca" valueReference="19" causality="output" variability="discrete" initial="calculated" description="Lower-control-arm rotation from design, positive in bump (NARX q_lca network)">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 21 -->
+    <ScalarVariable name="l_sd" valueReference="20" causality="output" variability="discrete" initial="calculated" description="Spring/damper length (q_lca network through the exact kinematics)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 22 -->
+    <ScalarVariable name="toe" valueReference="21" causality="output" variability="discrete" initial="calculated" description="Toe-in, positive when the front of the wheel points inboard (q_lca network through the exact kinematics)">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 23 -->
+    <ScalarVariable name="camber" valueReference="22" causality="output" variability="discrete" initial="calculated" description="Camber, negative when the top of the wheel leans inboard (q_lca network through the exact kinematics)">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 24 -->
+    <ScalarVariable name="in_envelope" valueReference="0" causality="output" variability="discrete" initial="calculated" description="False while any input lies outside the range seen in training, or the combination of inputs is unlike the training data (a 7-D grid of visited cells): the outputs are extrapolated">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
@@ -135,6 +166,13 @@
       <Unknown index="15" dependencies="1 2 3 4 5 6 7" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="16" dependencies="1 2 3 4 5 6 7" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="17" dependencies="1 2 3 4 5 6 7" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="18" dependencies="1 2 3 4 5 6 7" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="19" dependencies="1 2 3 4 5 6 7" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="20" dependencies="1 2 3 4 5 6 7" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="21" dependencies="1 2 3 4 5 6 7" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="22" dependencies="1 2 3 4 5 6 7" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="23" dependencies="1 2 3 4 5 6 7" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="24" dependencies="1 2 3 4 5 6 7" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="8" dependencies="1 2 3 4 5 6 7" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
@@ -147,6 +185,13 @@
       <Unknown index="15" dependencies="1 2 3 4 5 6 7" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="16" dependencies="1 2 3 4 5 6 7" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="17" dependencies="1 2 3 4 5 6 7" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="18" dependencies="1 2 3 4 5 6 7" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="19" dependencies="1 2 3 4 5 6 7" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="20" dependencies="1 2 3 4 5 6 7" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="21" dependencies="1 2 3 4 5 6 7" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="22" dependencies="1 2 3 4 5 6 7" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="23" dependencies="1 2 3 4 5 6 7" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="24" dependencies="1 2 3 4 5 6 7" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

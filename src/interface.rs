@@ -98,12 +98,13 @@ const fn unit(name: &'static str, kg: i32, m: i32, s: i32, rad: i32) -> Unit {
 }
 
 /// Units of the inputs and of the outputs both FMUs have.
-pub const SHARED_UNITS: [Unit; 5] = [
+pub const SHARED_UNITS: [Unit; 6] = [
     unit("N", 1, 1, -2, 0),
     unit("N.m", 1, 2, -2, 0),
     unit("m", 0, 1, 0, 0),
     unit("m/s", 0, 1, -1, 0),
     unit("m/s2", 0, 1, -2, 0),
+    unit("rad", 0, 0, 0, 1),
 ];
 
 #[cfg(test)]

@@ -29,6 +29,8 @@ enum Command {
     Excitation(cli::excitation::Args),
     /// Share of the hub-load envelope that maneuver files cover.
     Coverage(cli::coverage::Args),
+    /// The input-grid cells the training data visit, for the NARX FMU's `in_envelope`.
+    Envelope(cli::envelope::Args),
     /// Generate the generalization suite: independent hub loads the trainer never sees
     Generalization(cli::generalization::Args),
     /// Hyperparameter grid search over N, n_u, n_y, activation, algorithm.
@@ -44,5 +46,6 @@ fn main() -> anyhow::Result<()> {
         Command::Search(args) => cli::search::run(args),
         Command::Excitation(args) => cli::excitation::run(args),
         Command::Coverage(args) => cli::coverage::run(args),
+        Command::Envelope(args) => cli::envelope::run(args),
     }
 }

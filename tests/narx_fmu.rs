@@ -35,16 +35,13 @@ fn resources(tag: &str, files: &[(&str, String)]) -> PathBuf {
     dir
 }
 
+/// A resources directory with every file the FMU ships.
 fn shipped() -> PathBuf {
-    let read = |n: &str| std::fs::read_to_string(weights(n)).unwrap();
-    resources(
-        "shipped",
-        &[
-            ("a_wc.json", read("a_wc.json")),
-            ("F_lcas.json", read("F_lcas.json")),
-            ("v_wc.json", read("v_wc.json")),
-        ],
-    )
+    let files: Vec<(&str, String)> = NarxFmu::RESOURCES
+        .iter()
+        .map(|r| (r.name, std::fs::read_to_string(weights(r.name)).unwrap()))
+        .collect();
+    resources("shipped", &files)
 }
 
 fn vr(name: &str) -> u32 {
@@ -303,4 +300,45 @@ fn unconnected_from_its_start_values_it_is_a_car_at_rest_inside_the_envelope() {
     fmu.set_real(vr("F_wc_z"), 1000.0).unwrap();
     fmu.reset();
     assert_eq!(fmu.get_real(vr("F_wc_z")).unwrap(), STATIC_F_WC_Z, "reset");
+}
+
+#[test]
+fn a_combination_of_in_range_inputs_never_trained_on_drops_in_envelope() {
+    let file: wishbone::narx::novelty::EnvelopeFile =
+        serde_json::from_str(&std::fs::read_to_string(weights("envelope.json")).unwrap()).unwrap();
+    let mut fmu = started();
+    assert!(fmu.get_boolean(0).unwrap());
+    // Full braking and full cornering on the least vertical load, rack at
+    // its end: each value inside its own training range (95 % of the way
+    // to its limit), together nowhere in the training data.
+    let at = |c: usize, w: f64| file.lo[c] + w * (file.hi[c] - file.lo[c]);
+    let u = [at(0, 0.05), at(1, 0.95), at(2, 0.05), 0.0, 0.0, 0.0, at(6, 0.95)];
+    for (vr, &v) in u.iter().enumerate() {
+        fmu.set_real(vr as u32, v).unwrap();
+    }
+    fmu.step(NarxFmu::SAMPLE_TIME).unwrap();
+    assert!(!fmu.get_boolean(0).unwrap());
+    let w = fmu.take_warning().expect("one advisory");
+    assert!(matches!(w, Warning::NovelCombination { .. }), "{w:?}");
+    assert!(w.to_string().contains("together unlike the training data"), "{w}");
+}
+
+#[test]
+fn positions_and_angles_are_the_q_lca_network_through_the_exact_kinematics() {
+    let mut fmu = started();
+    let map = wishbone::narx::pose::PoseMap::new(wishbone::physics::Suspension::default_front_left());
+    for k in 0..500 {
+        let t = k as f64 * 1e-3;
+        fmu.set_real(vr("F_wc_z"), STATIC_F_WC_Z + 200.0 * (9.0 * t).sin()).unwrap();
+        fmu.step(NarxFmu::SAMPLE_TIME).unwrap();
+    }
+    // s_rack stayed 0, so the rack is at 0 and the pose is the map's.
+    let q = fmu.get_real(vr("q_lca")).unwrap();
+    let want = map.outputs(q).unwrap();
+    for (i, name) in ["r_wc_x", "r_wc_y", "r_wc_z", "q_lca", "l_sd", "toe", "camber"]
+        .iter()
+        .enumerate()
+    {
+        assert_eq!(fmu.get_real(vr(name)).unwrap(), want[i], "{name}");
+    }
 }

@@ -1,6 +1,7 @@
 //! One module per `wishbone` subcommand.
 
 pub mod coverage;
+pub mod envelope;
 pub mod excitation;
 pub mod generalization;
 pub mod maneuvers;

@@ -41,6 +41,12 @@ impl Grid {
         ((u * bins as f64).floor().max(0.0) as usize).min(bins - 1)
     }
 
+    /// Index of the cell of `row` in a grid of `bins` bins per channel
+    /// (row-major, channel 0 most significant).
+    pub fn cell(&self, row: &Row, bins: usize) -> usize {
+        (0..CHANNELS).fold(0, |acc, c| acc * bins + self.bin(c, row[c], bins))
+    }
+
     /// Coverage of `rows` on this grid.
     pub fn coverage<'a>(&self, rows: impl IntoIterator<Item = &'a Row>) -> Coverage {
         let pairs: Vec<(usize, usize)> = (0..CHANNELS)
@@ -49,9 +55,7 @@ impl Grid {
         let mut full = HashSet::new();
         let mut planes = vec![vec![false; BINS_PAIR * BINS_PAIR]; pairs.len()];
         for row in rows {
-            let cell =
-                (0..CHANNELS).fold(0, |acc, c| acc * BINS_FULL + self.bin(c, row[c], BINS_FULL));
-            full.insert(cell);
+            full.insert(self.cell(row, BINS_FULL));
             let fine: Vec<usize> = (0..CHANNELS)
                 .map(|c| self.bin(c, row[c], BINS_PAIR))
                 .collect();

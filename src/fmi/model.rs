@@ -210,6 +210,12 @@ impl std::error::Error for ModelError {}
 pub enum Warning {
     /// Input `name` left the training envelope with `value`.
     OutsideEnvelope { name: &'static str, value: f64 },
+    /// Every input within its own range, but together (named, in order)
+    /// unlike anything in training.
+    NovelCombination {
+        names: &'static [&'static str],
+        values: [f64; 7],
+    },
 }
 
 impl std::fmt::Display for Warning {
@@ -219,6 +225,17 @@ impl std::fmt::Display for Warning {
                 f,
                 "input {name} = {value} is outside the envelope the model was validated for"
             ),
+            Warning::NovelCombination { names, values } => {
+                f.write_str("the inputs")?;
+                for (i, (name, value)) in names.iter().zip(values).enumerate() {
+                    let sep = if i == 0 { " " } else { ", " };
+                    write!(f, "{sep}{name} = {value}")?;
+                }
+                f.write_str(
+                    " are each within their training range but together unlike the training data: \
+                    the outputs are extrapolated",
+                )
+            }
         }
     }
 }

@@ -2,12 +2,16 @@
 //! (the generic FMI layer in `fmi/` wraps it into Co-Simulation and Model
 //! Exchange as a sampled system).
 //!
-//! Three networks run side by side, one per output vector as in the
-//! thesis: `a_wc.json` (wheel-centre acceleration), `F_lcas.json` (strut
-//! force on the LCA) and `v_wc.json` (wheel-centre velocity), all loaded
-//! from `resources/` and validated at instantiation. Each weights file names
-//! the inputs it uses, so a network trained with `s_rack` as a seventh
-//! input runs in the same FMU.
+//! Four networks run side by side, one per output as in the thesis:
+//! `a_wc.json` (wheel-centre acceleration), `F_lcas.json` (strut force on
+//! the LCA), `v_wc.json` (wheel-centre velocity) and `q_lca.json` (the LCA
+//! angle, the generalized coordinate), all loaded from `resources/` and
+//! validated at instantiation. Each weights file names the inputs it uses,
+//! so a network trained with `s_rack` as a seventh input runs in the same
+//! FMU. The positions and angles WishbonePhysics reports (r_wc, l_sd, toe,
+//! camber) follow from q_lca and the rack travel through the exact
+//! kinematics of `resources/suspension.json` (`narx::pose`), so the two
+//! FMUs have the same outputs and one replaces the other with no rewiring.
 //!
 //! One [`Model::step`] is one sample: the inputs set before `fmi2DoStep` are
 //! the network's u(k), and the outputs after it are y(k), the physics
@@ -28,43 +32,55 @@
 //!   test maneuvers even through a washout, against 0.0055 to 0.016 with
 //!   the network; `weights/REPORT.md`).
 //! - `in_envelope` is false while any input lies outside the range the
-//!   networks saw in training; each excursion logs one warning.
+//!   networks saw in training or the inputs together fall into a cell of
+//!   the 7-D input grid the training data never visited (`narx::novelty`);
+//!   each excursion logs one advisory.
 
 use std::path::Path;
 
 use super::closed_loop::ClosedLoop;
+use super::novelty::InputCells;
+use super::pose::PoseMap;
 use super::weights::load_model;
 use crate::fmi::model::{
     concat, Causality, Initial, Kind, Model, ModelError, Resource, Unit, VarType, Variability,
     Variable, Warning,
 };
 use crate::interface::{HUB_INPUTS, HUB_INPUT_NAMES, HUB_INPUT_STARTS, SHARED_UNITS};
+use crate::physics::Suspension;
 
 /// The networks, in the order of [`NarxFmu::nets`].
-const NETWORKS: [Network; 3] = [
+const NETWORKS: [Network; 4] = [
     Network {
         file: "a_wc.json",
         // The 7-input network (hub loads + s_rack): it sees the steering that
         // moves the wheel centre, the thesis' step-steer failure
         // (weights/REPORT.md compares it with the 6-input thesis network).
         source: "weights/a_wc_s_rack.json",
-        outputs: ["a_wc_x", "a_wc_y", "a_wc_z"],
+        outputs: &["a_wc_x", "a_wc_y", "a_wc_z"],
         vr0: VR_A_WC,
         zero_at_rest: true,
     },
     Network {
         file: "F_lcas.json",
         source: "weights/F_lcas.json",
-        outputs: ["F_lcas_x", "F_lcas_y", "F_lcas_z"],
+        outputs: &["F_lcas_x", "F_lcas_y", "F_lcas_z"],
         vr0: VR_F_LCAS,
         zero_at_rest: false,
     },
     Network {
         file: "v_wc.json",
         source: "weights/v_wc.json",
-        outputs: ["v_wc_x", "v_wc_y", "v_wc_z"],
+        outputs: &["v_wc_x", "v_wc_y", "v_wc_z"],
         vr0: VR_V_WC,
         zero_at_rest: true,
+    },
+    Network {
+        file: "q_lca.json",
+        source: "weights/q_lca.json",
+        outputs: &["q_lca"],
+        vr0: VR_Q_LCA,
+        zero_at_rest: false,
     },
 ];
 
@@ -72,7 +88,7 @@ const NETWORKS: [Network; 3] = [
 struct Network {
     file: &'static str,
     source: &'static str,
-    outputs: [&'static str; 3],
+    outputs: &'static [&'static str],
     vr0: u32,
     /// The physics output is zero at every equilibrium (a rate of the
     /// chassis-fixed suspension), so the network's own fixed point for the
@@ -80,10 +96,19 @@ struct Network {
     zero_at_rest: bool,
 }
 
+/// The suspension whose kinematics map q_lca to the pose outputs.
+const SUSPENSION_FILE: &str = "suspension.json";
+/// The input-grid cells the training data visited (`narx::novelty`).
+const ENVELOPE_FILE: &str = "envelope.json";
+
 const N_INPUTS: usize = HUB_INPUTS.len();
 const VR_A_WC: u32 = 7;
 const VR_F_LCAS: u32 = 10;
 const VR_V_WC: u32 = 13;
+const VR_R_WC: u32 = 16;
+const VR_Q_LCA: u32 = 19;
+/// Real outputs a_wc .. camber, value references 7..=22 as in WishbonePhysics.
+const N_OUTPUTS: usize = 16;
 /// Boolean value reference of `in_envelope`.
 const VR_IN_ENVELOPE: u32 = 0;
 
@@ -100,7 +125,7 @@ const fn discrete(
     Variable::output(name, vr, unit, Variability::Discrete, description, INPUTS)
 }
 
-const VARIABLES: [Variable; 17] = concat(
+const VARIABLES: [Variable; 24] = concat(
     HUB_INPUTS,
     [
         discrete("a_wc_x", VR_A_WC, "m/s2", "Acceleration of the wheel centre, chassis frame x (NARX a_wc network)"),
@@ -112,6 +137,13 @@ const VARIABLES: [Variable; 17] = concat(
         discrete("v_wc_x", VR_V_WC, "m/s", "Velocity of the wheel centre, chassis frame x (NARX v_wc network)"),
         discrete("v_wc_y", VR_V_WC + 1, "m/s", "Velocity of the wheel centre, chassis frame y (NARX v_wc network)"),
         discrete("v_wc_z", VR_V_WC + 2, "m/s", "Velocity of the wheel centre, chassis frame z (NARX v_wc network)"),
+        discrete("r_wc_x", VR_R_WC, "m", "Wheel-centre position, chassis frame x (design 0; q_lca network through the exact kinematics)"),
+        discrete("r_wc_y", VR_R_WC + 1, "m", "Wheel-centre position, chassis frame y (design 0.6061; q_lca network through the exact kinematics)"),
+        discrete("r_wc_z", VR_R_WC + 2, "m", "Wheel-centre position, chassis frame z (design 0.1999; q_lca network through the exact kinematics)"),
+        discrete("q_lca", VR_Q_LCA, "rad", "Lower-control-arm rotation from design, positive in bump (NARX q_lca network)"),
+        discrete("l_sd", VR_Q_LCA + 1, "m", "Spring/damper length (q_lca network through the exact kinematics)"),
+        discrete("toe", VR_Q_LCA + 2, "rad", "Toe-in, positive when the front of the wheel points inboard (q_lca network through the exact kinematics)"),
+        discrete("camber", VR_Q_LCA + 3, "rad", "Camber, negative when the top of the wheel leans inboard (q_lca network through the exact kinematics)"),
         Variable {
             name: "in_envelope",
             vr: VR_IN_ENVELOPE,
@@ -121,7 +153,7 @@ const VARIABLES: [Variable; 17] = concat(
             initial: Some(Initial::Calculated),
             start: None,
             unit: None,
-            description: "False while any input lies outside the range seen in training (outputs are extrapolated)",
+            description: "False while any input lies outside the range seen in training, or the combination of inputs is unlike the training data (a 7-D grid of visited cells): the outputs are extrapolated",
             dependencies: Some(INPUTS),
             derivative_of: None,
         },
@@ -140,8 +172,9 @@ struct Net {
     max: [f64; N_INPUTS],
     /// Scratch for the network's input vector (no allocation per step).
     u: [f64; N_INPUTS],
-    /// Where its three outputs sit in [`NarxFmu::outputs`].
+    /// Where its outputs sit in [`NarxFmu::outputs`].
     offset: usize,
+    n_outputs: usize,
     zero_at_rest: bool,
 }
 
@@ -177,6 +210,7 @@ impl Net {
             max,
             u: [0.0; N_INPUTS],
             offset: (spec.vr0 - VR_A_WC) as usize,
+            n_outputs: spec.outputs.len(),
             zero_at_rest: spec.zero_at_rest,
         })
     }
@@ -200,11 +234,17 @@ impl Net {
 /// The NARX FMU instance.
 #[derive(Debug, Clone)]
 pub struct NarxFmu {
-    nets: [Net; 3],
+    nets: [Net; 4],
+    /// The rack actuator and the kinematics that turn q_lca into r_wc,
+    /// l_sd, toe and camber.
+    pose: PoseMap,
+    /// Which combinations of inputs the training data visited.
+    cells: InputCells,
     /// F_wc [N], M_wc [N m] in frame C, s_rack [m].
     inputs: [f64; N_INPUTS],
-    /// a_wc [m/s2], F_lcas [N], v_wc [m/s] in value-reference order.
-    outputs: [f64; 9],
+    /// a_wc [m/s2], F_lcas [N], v_wc [m/s], r_wc [m], q_lca [rad], l_sd
+    /// [m], toe and camber [rad], in value-reference order.
+    outputs: [f64; N_OUTPUTS],
     in_envelope: bool,
     /// An excursion began at the last step and is not yet logged.
     pending_warning: Option<Warning>,
@@ -219,32 +259,63 @@ pub struct NarxFmu {
 const REST_NEWTON_STEPS: usize = 1;
 
 impl NarxFmu {
-    /// Load and validate the three networks from a `resources/` directory.
+    /// Load and validate the networks and the suspension from a
+    /// `resources/` directory.
     pub fn load(resources: &Path) -> Result<NarxFmu, ModelError> {
         let nets = [
             Net::load(resources, &NETWORKS[0])?,
             Net::load(resources, &NETWORKS[1])?,
             Net::load(resources, &NETWORKS[2])?,
+            Net::load(resources, &NETWORKS[3])?,
         ];
+        let susp = Suspension::from_file(&resources.join(SUSPENSION_FILE))
+            .map_err(|e| ModelError::Resource(e.to_string()))?;
+        let cells = InputCells::load(&resources.join(ENVELOPE_FILE)).map_err(ModelError::Resource)?;
         Ok(NarxFmu {
             nets,
+            pose: PoseMap::new(susp),
+            cells,
             inputs: HUB_INPUT_STARTS,
-            outputs: [0.0; 9],
+            outputs: [0.0; N_OUTPUTS],
             in_envelope: true,
             pending_warning: None,
         })
     }
 
+    /// r_wc, l_sd, toe and camber from the q_lca network's output and the
+    /// rack travel.
+    fn update_pose(&mut self) -> Result<(), ModelError> {
+        let q_slot = (VR_Q_LCA - VR_A_WC) as usize;
+        let pose = self
+            .pose
+            .outputs(self.outputs[q_slot])
+            .map_err(|e| ModelError::Step(format!("pose from q_lca: {}", e.0)))?;
+        let r0 = (VR_R_WC - VR_A_WC) as usize;
+        self.outputs[r0..r0 + 3].copy_from_slice(&pose[..3]);
+        self.outputs[q_slot..q_slot + 4].copy_from_slice(&pose[3..]);
+        Ok(())
+    }
+
+    /// `in_envelope`: every input within its training range and the
+    /// combination in a grid cell the training data visited; one advisory
+    /// per excursion.
     fn update_envelope(&mut self) {
         let excursion = self.nets.iter().find_map(|n| n.excursion(&self.inputs));
-        let inside = excursion.is_none();
-        if let (Some((i, value)), true) = (excursion, self.in_envelope) {
-            self.pending_warning = Some(Warning::OutsideEnvelope {
+        let warning = match excursion {
+            Some((i, value)) => Some(Warning::OutsideEnvelope {
                 name: HUB_INPUT_NAMES[i],
                 value,
-            });
+            }),
+            None if !self.cells.contains(&self.inputs) => Some(Warning::NovelCombination {
+                names: &HUB_INPUT_NAMES,
+                values: self.inputs,
+            }),
+            None => None,
+        };
+        if self.in_envelope {
+            self.pending_warning = warning;
         }
-        self.in_envelope = inside;
+        self.in_envelope = warning.is_none();
     }
 }
 
@@ -253,12 +324,14 @@ impl Model for NarxFmu {
     const GUID: &'static str = "{4b059de6-9f8a-44e7-a26c-ebf3694e391e}";
     const DESCRIPTION: &'static str =
         "Closed-loop NARX surrogate of the front-left double-wishbone \
-        suspension (chassis fixed): one network for the wheel-centre acceleration a_wc and one for \
-        the strut force on the lower control arm F_lcas and one for the wheel-centre velocity v_wc, \
-        trained with Bayesian-regularised Levenberg-Marquardt on the physics model \
-        (WishbonePhysics). Sampled at 1 ms; delay states start at the network equilibrium for the \
-        initial inputs. Weights from resources/a_wc.json, resources/F_lcas.json and \
-        resources/v_wc.json.";
+        suspension (chassis fixed), with the outputs of WishbonePhysics: one network each for the \
+        wheel-centre acceleration a_wc, the strut force on the lower control arm F_lcas, the \
+        wheel-centre velocity v_wc and the LCA angle q_lca, trained with Bayesian-regularised \
+        Levenberg-Marquardt on the physics model (WishbonePhysics); r_wc, l_sd, toe and camber from \
+        q_lca and the rack travel through the exact kinematics. Sampled at 1 ms; delay states \
+        start at the network equilibrium for the initial inputs. Weights from resources/a_wc.json, \
+        resources/F_lcas.json, resources/v_wc.json and resources/q_lca.json, geometry from \
+        resources/suspension.json.";
     const KIND: Kind = Kind::Sampled;
     const VARIABLES: &'static [Variable] = &VARIABLES;
     const UNITS: &'static [Unit] = &SHARED_UNITS;
@@ -275,9 +348,21 @@ impl Model for NarxFmu {
             name: NETWORKS[2].file,
             source: NETWORKS[2].source,
         },
+        Resource {
+            name: NETWORKS[3].file,
+            source: NETWORKS[3].source,
+        },
+        Resource {
+            name: SUSPENSION_FILE,
+            source: "src/physics/suspension.json",
+        },
+        Resource {
+            name: ENVELOPE_FILE,
+            source: "weights/envelope.json",
+        },
     ];
-    /// 2: three networks, each with its tracked fixed point.
-    const STATE_VERSION: u32 = 2;
+    /// 3: four networks, each with its tracked fixed point, and the rack.
+    const STATE_VERSION: u32 = 3;
 
     fn instantiate(resources: &Path) -> Result<Self, ModelError> {
         NarxFmu::load(resources)
@@ -285,7 +370,7 @@ impl Model for NarxFmu {
 
     fn reset(&mut self) {
         self.inputs = HUB_INPUT_STARTS;
-        self.outputs = [0.0; 9];
+        self.outputs = [0.0; N_OUTPUTS];
         self.in_envelope = true;
         self.pending_warning = None;
     }
@@ -326,13 +411,15 @@ impl Model for NarxFmu {
             net.closed_loop
                 .reset_at_equilibrium(&net.u[..net.n_inputs])
                 .map_err(|e| ModelError::Step(format!("initialization: {e}")))?;
-            let out = &mut self.outputs[net.offset..net.offset + 3];
+            let out = &mut self.outputs[net.offset..net.offset + net.n_outputs];
             if net.zero_at_rest {
                 out.fill(0.0);
             } else {
                 net.closed_loop.last_output(out);
             }
         }
+        self.pose.reset(inputs[N_INPUTS - 1]);
+        self.update_pose()?;
         self.update_envelope();
         Ok(())
     }
@@ -342,7 +429,7 @@ impl Model for NarxFmu {
         for net in &mut self.nets {
             net.gather(&inputs);
             let u = &net.u[..net.n_inputs];
-            let out = &mut self.outputs[net.offset..net.offset + 3];
+            let out = &mut self.outputs[net.offset..net.offset + net.n_outputs];
             net.closed_loop.step(u, out);
             if net.zero_at_rest {
                 let mut rest = [0.0; 3];
@@ -359,6 +446,8 @@ impl Model for NarxFmu {
                 VARIABLES[N_INPUTS + i].name
             )));
         }
+        self.pose.step_rack(inputs[N_INPUTS - 1]);
+        self.update_pose()?;
         self.update_envelope();
         Ok(())
     }
@@ -372,6 +461,9 @@ impl Model for NarxFmu {
         self.inputs.iter().for_each(|&x| put(x));
         self.outputs.iter().for_each(|&x| put(x));
         put(if self.in_envelope { 1.0 } else { 0.0 });
+        let (s, s_dot) = self.pose.rack();
+        put(s);
+        put(s_dot);
         for net in &self.nets {
             let state = net.closed_loop.state();
             put(state.len() as f64);
@@ -399,8 +491,9 @@ impl Model for NarxFmu {
             Ok(s)
         };
         let inputs: [f64; N_INPUTS] = take(N_INPUTS)?.try_into().expect("length checked");
-        let outputs: [f64; 9] = take(9)?.try_into().expect("length checked");
+        let outputs: [f64; N_OUTPUTS] = take(N_OUTPUTS)?.try_into().expect("length checked");
         let in_envelope = take(1)?[0] != 0.0;
+        let rack: [f64; 2] = take(2)?.try_into().expect("length checked");
         let mut next = self.nets.clone();
         for net in &mut next {
             let len = take(1)?[0];
@@ -410,7 +503,7 @@ impl Model for NarxFmu {
             net.closed_loop
                 .set_state(take(len as usize)?)
                 .map_err(|e| bad(&e))?;
-            let rest = take(3)?;
+            let rest = take(net.closed_loop.equilibrium_guess().len())?;
             if rest.iter().any(|v| !v.is_finite()) {
                 return Err(bad("non-finite value"));
             }
@@ -419,9 +512,10 @@ impl Model for NarxFmu {
         if at != values.len() {
             return Err(bad("trailing bytes"));
         }
-        if inputs.iter().chain(&outputs).any(|v| !v.is_finite()) {
+        if inputs.iter().chain(&outputs).chain(&rack).any(|v| !v.is_finite()) {
             return Err(bad("non-finite value"));
         }
+        self.pose.set_rack(rack[0], rack[1]);
         self.inputs = inputs;
         self.outputs = outputs;
         self.in_envelope = in_envelope;

@@ -34,6 +34,8 @@ pub mod mapminmax;
 pub mod metrics;
 pub mod model;
 pub mod network;
+pub mod novelty;
+pub mod pose;
 pub mod procedure;
 pub mod rtrl;
 pub mod search;

@@ -163,13 +163,6 @@ const UNITS: [Unit; 10] = concat(
     SHARED_UNITS,
     [
         Unit {
-            name: "rad",
-            kg: 0,
-            m: 0,
-            s: 0,
-            rad: 1,
-        },
-        Unit {
             name: "rad/s",
             kg: 0,
             m: 0,

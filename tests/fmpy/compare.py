@@ -48,11 +48,23 @@ MANEUVERS = [
 ]
 
 #: Output vectors compared, each with its three components.
-VECTORS = ["a_wc", "F_lcas", "v_wc"]
+VECTORS = ["a_wc", "F_lcas", "v_wc", "r_wc"]
+#: Scalar outputs compared (WishboneNarx has every output of WishbonePhysics).
+SCALARS = ["q_lca", "l_sd", "toe", "camber"]
+#: Every output group, in table order.
+GROUPS = VECTORS + SCALARS
+#: Units for the plots.
+UNITS = {"a_wc": "m/s$^2$", "F_lcas": "N", "v_wc": "m/s", "r_wc": "m",
+         "q_lca": "rad", "l_sd": "m", "toe": "rad", "camber": "rad"}
+#: The envelope monitor's score: a sample's error is the largest |error| /
+#: range over the components of these groups; "large" beyond LARGE_ERROR,
+#: "good" below GOOD_ERROR.
+MONITORED = ["a_wc", "F_lcas", "v_wc", "r_wc"]
+LARGE_ERROR, GOOD_ERROR = 0.05, 0.02
 
 #: Thesis Table 5-2 (nMAE, first second skipped), per maneuver and vector.
 THESIS = {
-    name: dict(zip(VECTORS, figures))
+    name: dict(zip(["a_wc", "F_lcas", "v_wc"], figures))
     for name, figures in {
         "road_profile": (0.0857, 0.0181, 0.484),
         "acceleration_1": (0.0566, 0.0167, 0.415),
@@ -123,8 +135,9 @@ SUITES = {
 SKIP = 1.0
 
 
-def components(vector: str) -> list[str]:
-    return [f"{vector}_{c}" for c in "xyz"]
+def components(group: str) -> list[str]:
+    """The output variables of a group: a vector's x, y, z, or the scalar."""
+    return [f"{group}_{c}" for c in "xyz"] if group in VECTORS else [group]
 
 
 def read_maneuver(path: Path) -> np.ndarray:
@@ -174,26 +187,45 @@ def mean_defined(values: list[float]) -> float:
 
 
 def score(physics: np.ndarray, narx: np.ndarray, t0: float) -> dict:
-    """nMAE per component and overall, and R2, for every vector from t0."""
+    """nMAE per component and overall, and R2, for every group from t0."""
     keep = physics["time"] >= t0 - 1e-9
     out = {}
-    for vector in VECTORS:
-        names = components(vector)
+    for group in GROUPS:
+        names = components(group)
         ref = np.column_stack([physics[n][keep] for n in names])
         est = np.column_stack([narx[n][keep] for n in names])
-        per = [nmae(ref[:, i], est[:, i]) for i in range(3)]
-        out[vector] = {
-            "nmae": dict(zip("xyz", per)),
+        per = [nmae(ref[:, i], est[:, i]) for i in range(len(names))]
+        out[group] = {
+            "nmae": dict(zip(names, per)),
             "nmae_overall": mean_defined(per),
-            "r2": mean_defined([r2(ref[:, i], est[:, i]) for i in range(3)]),
+            "r2": mean_defined([r2(ref[:, i], est[:, i]) for i in range(len(names))]),
         }
     return out
+
+
+def monitor(physics: np.ndarray, narx: np.ndarray) -> dict:
+    """How `in_envelope` sorts the samples: of those with a large error, the
+    number it flags (in_envelope false), and of the good ones, the number it
+    flags falsely."""
+    errors = []
+    for group in MONITORED:
+        for n in components(group):
+            span = float(np.ptp(physics[n]))
+            if span > 0:
+                errors.append(np.abs(narx[n] - physics[n]) / span)
+    worst = np.max(np.vstack(errors), axis=0)
+    flagged = narx["in_envelope"] < 0.5
+    large, good = worst > LARGE_ERROR, worst < GOOD_ERROR
+    return {
+        "large": int(large.sum()), "large_flagged": int((large & flagged).sum()),
+        "good": int(good.sum()), "good_flagged": int((good & flagged).sum()),
+    }
 
 
 def compare(name: str, data: Path, fmu_dir: Path, out: Path) -> dict:
     """Simulate both FMUs on one maneuver, plot, and score it."""
     signals = read_maneuver(data / f"{name}.csv")
-    outputs = [n for v in VECTORS for n in components(v)]
+    outputs = [n for g in GROUPS for n in components(g)]
     physics = simulate(fmu_dir / "WishbonePhysics.fmu", signals, outputs)
     narx = simulate(fmu_dir / "WishboneNarx.fmu", signals, outputs + ["in_envelope"])
     result = {
@@ -202,6 +234,7 @@ def compare(name: str, data: Path, fmu_dir: Path, out: Path) -> dict:
         "from_1s": score(physics, narx, SKIP),
         "from_0s": score(physics, narx, 0.0),
         "in_envelope_fraction": float(np.mean(narx["in_envelope"])),
+        "monitor": monitor(physics, narx),
         "reference_finite": bool(all(np.all(np.isfinite(physics[n])) for n in outputs)),
     }
     plot(name, physics, narx, out / f"{name}.png")
@@ -215,16 +248,18 @@ def plot(name: str, physics: np.ndarray, narx: np.ndarray, path: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    units = {"a_wc": "m/s$^2$", "F_lcas": "N", "v_wc": "m/s"}
-    fig, axes = plt.subplots(3, 3, figsize=(15, 9), sharex=True)
+    # One column per vector (x, y, z down), the scalars along the last row.
+    fig, axes = plt.subplots(4, len(VECTORS), figsize=(18, 11), sharex=True)
     t = physics["time"]
-    for col, vector in enumerate(VECTORS):
-        for row, comp in enumerate(components(vector)):
-            ax = axes[row, col]
-            ax.plot(t, physics[comp], color="black", lw=1.0, label="physics")
-            ax.plot(t, narx[comp], color="tab:red", lw=0.8, ls="--", label="NARX")
-            ax.set_ylabel(f"{comp} [{units[vector]}]")
-            ax.grid(alpha=0.3)
+    cells = [(row, col, comp, vector) for col, vector in enumerate(VECTORS)
+             for row, comp in enumerate(components(vector))]
+    cells += [(3, col, scalar, scalar) for col, scalar in enumerate(SCALARS)]
+    for row, col, comp, group in cells:
+        ax = axes[row, col]
+        ax.plot(t, physics[comp], color="black", lw=1.0, label="physics")
+        ax.plot(t, narx[comp], color="tab:red", lw=0.8, ls="--", label="NARX")
+        ax.set_ylabel(f"{comp} [{UNITS[group]}]")
+        ax.grid(alpha=0.3)
     for ax in axes[-1]:
         ax.set_xlabel("time [s]")
     axes[0, 0].legend(loc="best")
@@ -260,33 +295,59 @@ def table(results: list[dict], suite: Suite) -> str:
     def nmae(r: dict, key: str, v: str) -> str:
         return f"{r[key][v]['nmae_overall']:.4f}"
 
-    lines += header([c for v in VECTORS for c in ([v, "thesis"] if ref else [v])])
+    def reference(r: dict, g: str) -> list[str]:
+        if not ref or g not in THESIS["dlc_30"]:
+            return []
+        return [f"{ref[r['maneuver']][g]:.4f}" if r["maneuver"] in ref else "–"]
+
+    lines += header([c for g in GROUPS
+                     for c in ([g, "thesis"] if ref and g in THESIS["dlc_30"] else [g])])
     for r in results:
-        cells = []
-        for v in VECTORS:
-            cells.append(nmae(r, "from_1s", v))
-            if ref:
-                cells.append(f"{ref[r['maneuver']][v]:.4f}" if r["maneuver"] in ref else "–")
-        lines.append(row(r["maneuver"], cells))
+        lines.append(row(r["maneuver"],
+                         [c for g in GROUPS for c in [nmae(r, "from_1s", g)] + reference(r, g)]))
     lines += ["", "## From t = 0 (no skipped second)", ""]
     lines += header(
-        [f"{v} nMAE" for v in VECTORS] + [f"{v} R2" for v in VECTORS] + ["in envelope"]
+        [f"{g} nMAE" for g in GROUPS] + [f"{v} R2" for v in VECTORS] + ["in envelope"]
     )
     for r in results:
         s = r["from_0s"]
         lines.append(
             row(
                 r["maneuver"],
-                [nmae(r, "from_0s", v) for v in VECTORS]
+                [nmae(r, "from_0s", g) for g in GROUPS]
                 + [f"{s[v]['r2']:.5f}" for v in VECTORS]
                 + [f"{100 * r['in_envelope_fraction']:.1f} %"],
             )
         )
     lines += ["", "## Per component, from t = 0", ""]
-    lines += header([f"{v} {c}" for v in VECTORS for c in "xyz"])
+    lines += header([n for v in VECTORS for n in components(v)])
     for r in results:
         s = r["from_0s"]
-        lines.append(row(r["maneuver"], [f"{s[v]['nmae'][c]:.4f}" for v in VECTORS for c in "xyz"]))
+        lines.append(row(r["maneuver"],
+                         [f"{s[v]['nmae'][n]:.4f}" for v in VECTORS for n in components(v)]))
+    lines += [
+        "",
+        "## The envelope monitor (`in_envelope`)",
+        "",
+        f"A sample's error is the largest |NARX - physics| / range over the components of "
+        f"{', '.join(MONITORED)}; large above {LARGE_ERROR}, good below {GOOD_ERROR}. "
+        "Flagged: in_envelope false.",
+        "",
+    ]
+    lines += header(["large-error samples", "of them flagged", "good samples", "of them flagged"])
+
+    def share(a: int, b: int) -> str:
+        return f"{100 * a / b:.1f} %" if b else "–"
+
+    total = {k: 0 for k in ("large", "large_flagged", "good", "good_flagged")}
+    for r in results:
+        m = r["monitor"]
+        for k in total:
+            total[k] += m[k]
+        lines.append(row(r["maneuver"], [str(m["large"]), share(m["large_flagged"], m["large"]),
+                                         str(m["good"]), share(m["good_flagged"], m["good"])]))
+    lines.append(row("**all**", [str(total["large"]), share(total["large_flagged"], total["large"]),
+                                 str(total["good"]), share(total["good_flagged"], total["good"])]))
     return "\n".join(lines) + "\n"
 
 
