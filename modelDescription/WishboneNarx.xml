@@ -48,6 +48,7 @@
   <LogCategories>
     <Category name="logEvents" description="Model Exchange time events (sample instants)"/>
     <Category name="logStatusWarning" description="Warnings, e.g. an input outside the model&apos;s validated envelope"/>
+    <Category name="logStatusDiscard" description="Discarded calls, e.g. a status inquiry with no step pending (always logged)"/>
     <Category name="logStatusError" description="Errors: illegal calls, refused inputs, failed steps (always logged)"/>
     <Category name="logStatusFatal" description="Fatal errors (always logged)"/>
     <Category name="logAll" description="All of the above"/>

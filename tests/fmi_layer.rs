@@ -1070,6 +1070,61 @@ fn status_queries_answer_what_a_synchronous_slave_knows() {
     );
 }
 
+#[test]
+fn a_discarded_status_query_logs_why() {
+    let f = cs_lag();
+    let mut status = Status::Ok;
+    // SAFETY: our live instance, writable out-pointer.
+    let s = unsafe { api::get_status::<Lag>(f.c, FMI2_DO_STEP_STATUS, &mut status) };
+    assert_eq!(s, Status::Discard);
+    let m = f.messages().pop().expect("a message");
+    assert_eq!((m.status, m.category.as_str()), (2, "logStatusDiscard"));
+    assert!(m.text.contains("fmi2GetStatus"), "{}", m.text);
+}
+
+#[test]
+fn an_fmu_state_not_of_this_instance_is_refused_unread() {
+    let (f, g) = (cs_lag(), cs_lag());
+    let (_, theirs) = g.get_state();
+    let mut junk = [u64::MAX; 16];
+    for p in [theirs, junk.as_mut_ptr().cast()] {
+        assert_eq!(f.set_state(p), Status::Error);
+        assert!(
+            f.last_message().contains("not a state of this instance"),
+            "{}",
+            f.last_message()
+        );
+        let mut q = p;
+        assert_eq!(f.free_state(&mut q), Status::Error);
+        assert_eq!(q, p, "left to its owner");
+    }
+    // A freed state is no longer this instance's either.
+    let (_, mut mine) = f.get_state();
+    let stale = mine;
+    assert_eq!(f.free_state(&mut mine), Status::Ok);
+    assert_eq!(f.set_state(stale), Status::Error);
+    // `theirs` is freed with `g` (tests/run.sh checks this under valgrind).
+}
+
+#[test]
+fn a_step_or_time_beyond_the_clock_is_refused_instead_of_run() {
+    let f = cs_lag();
+    assert_eq!(f.do_step(0.0, 1e300), Status::Error);
+    assert!(
+        f.last_message().contains("too large"),
+        "{}",
+        f.last_message()
+    );
+    let me = instantiate::<Lag>(Kind::ModelExchange);
+    me.initialize();
+    assert_eq!(me.set_time(1e300), Status::Error);
+    assert!(
+        me.last_message().contains("too late"),
+        "{}",
+        me.last_message()
+    );
+}
+
 // ---------------------------------------------------------------------------
 // Threads
 // ---------------------------------------------------------------------------

@@ -13,7 +13,8 @@
 //! FMI host) must keep FMI 2.0's contract: `c` is NULL or an instance
 //! returned by [`instantiate`] for the same model and not yet freed, used
 //! by one thread at a time; arrays hold the number of elements passed with
-//! them; strings are NUL-terminated; FMU states come from this instance.
+//! them; strings are NUL-terminated. An `fmi2FMUstate` may be any pointer
+//! value: it is only compared with the instance's own states.
 #![deny(unsafe_op_in_unsafe_fn)]
 #![allow(clippy::missing_safety_doc)]
 
@@ -28,7 +29,7 @@ use super::ffi::{
     Fmi2Integer, Fmi2Real, Fmi2String, Fmi2ValueReference, HostLogger, Status, FMI2_CO_SIMULATION,
     FMI2_FALSE, FMI2_LAST_SUCCESSFUL_TIME, FMI2_MODEL_EXCHANGE, FMI2_TERMINATED,
 };
-use super::fmustate::{self, FmuState, StateError};
+use super::fmustate::{self, FmuState, Saved, StateError};
 use super::instance::{Fault, Instance};
 use super::log::Logger;
 use super::model::{Kind, Model, VarType};
@@ -474,29 +475,41 @@ pub unsafe fn set_string<M: Model>(
 // FMU state
 // ---------------------------------------------------------------------------
 
-/// Store `saved` in the host's `*fmu_state`, reusing the object already
-/// there (FMI 2.0: a non-NULL `*FMUstate` is a state this FMU returned).
-unsafe fn store<M: Model>(fmu_state: *mut Fmi2FmuState, saved: FmuState<M>) -> Result<(), Fault> {
+/// Store `saved` in the host's `*fmu_state`: a new state for NULL, else
+/// into the state already there, which must be one of this instance's
+/// (FMI 2.0: a non-NULL `*FMUstate` is a state this FMU returned).
+unsafe fn store<M: Model>(
+    inst: &mut Instance<M>,
+    fmu_state: *mut Fmi2FmuState,
+    saved: FmuState<M>,
+) -> Result<(), Fault> {
     if fmu_state.is_null() {
         return Err(null("FMUstate"));
     }
     // SAFETY: non-NULL out-pointer from the host.
     let existing = unsafe { *fmu_state };
-    // SAFETY: module contract: non-NULL means a live FmuState<M> of ours.
-    match unsafe { ffi::object_mut::<FmuState<M>>(existing) } {
-        Some(slot) => *slot = saved,
+    if existing.is_null() {
         // SAFETY: non-NULL out-pointer from the host.
-        None => unsafe { *fmu_state = ffi::into_raw(Box::new(saved)) },
+        unsafe { *fmu_state = inst.states.insert(saved) };
+    } else {
+        *inst
+            .states
+            .get_mut(existing)
+            .ok_or_else(|| not_ours(existing))? = saved;
     }
     Ok(())
 }
 
-/// The saved state behind a host `fmi2FMUstate`.
-unsafe fn saved<'a, M: Model>(fmu_state: Fmi2FmuState) -> Result<&'a FmuState<M>, Fault> {
-    // SAFETY: module contract: NULL or a live FmuState<M> of ours.
-    unsafe { ffi::object_mut::<FmuState<M>>(fmu_state) }
-        .map(|s| &*s)
-        .ok_or_else(|| null("FMUstate"))
+fn not_ours(fmu_state: Fmi2FmuState) -> Fault {
+    StateError::NotOurs(format!("{fmu_state:?}")).into()
+}
+
+/// This instance's saved state behind a host `fmi2FMUstate`.
+fn saved<M: Model>(states: &Saved<M>, fmu_state: Fmi2FmuState) -> Result<&FmuState<M>, Fault> {
+    if fmu_state.is_null() {
+        return Err(null("FMUstate"));
+    }
+    states.get(fmu_state).ok_or_else(|| not_ours(fmu_state))
 }
 
 pub unsafe fn get_fmu_state<M: Model>(c: Fmi2Component, fmu_state: *mut Fmi2FmuState) -> Status {
@@ -507,7 +520,7 @@ pub unsafe fn get_fmu_state<M: Model>(c: Fmi2Component, fmu_state: *mut Fmi2FmuS
             interface: inst.interface,
         };
         // SAFETY: module contract.
-        unsafe { store(fmu_state, saved) }?;
+        unsafe { store(inst, fmu_state, saved) }?;
         Ok(Status::Ok)
     })
 }
@@ -515,8 +528,7 @@ pub unsafe fn get_fmu_state<M: Model>(c: Fmi2Component, fmu_state: *mut Fmi2FmuS
 pub unsafe fn set_fmu_state<M: Model>(c: Fmi2Component, fmu_state: Fmi2FmuState) -> Status {
     // SAFETY: module contract.
     run(unsafe { instance::<M>(c) }, &calls::SET_FMU_STATE, |inst| {
-        // SAFETY: module contract.
-        let saved = unsafe { saved::<M>(fmu_state) }?;
+        let saved = saved(&inst.states, fmu_state)?;
         if saved.interface != inst.interface {
             return Err(StateError::OtherInterface {
                 saved: saved.interface,
@@ -531,20 +543,25 @@ pub unsafe fn set_fmu_state<M: Model>(c: Fmi2Component, fmu_state: Fmi2FmuState)
 
 pub unsafe fn free_fmu_state<M: Model>(c: Fmi2Component, fmu_state: *mut Fmi2FmuState) -> Status {
     // SAFETY: module contract.
-    run(unsafe { instance::<M>(c) }, &calls::FREE_FMU_STATE, |_| {
-        if fmu_state.is_null() {
-            return Err(null("FMUstate"));
-        }
-        // SAFETY: non-NULL out-pointer from the host.
-        let p = unsafe { *fmu_state };
-        if !p.is_null() {
-            // SAFETY: module contract: a live FmuState<M> of ours.
-            drop(unsafe { ffi::from_raw::<FmuState<M>>(p) });
+    run(
+        unsafe { instance::<M>(c) },
+        &calls::FREE_FMU_STATE,
+        |inst| {
+            if fmu_state.is_null() {
+                return Err(null("FMUstate"));
+            }
             // SAFETY: non-NULL out-pointer from the host.
-            unsafe { *fmu_state = null_mut() };
-        }
-        Ok(Status::Ok)
-    })
+            let p = unsafe { *fmu_state };
+            if !p.is_null() {
+                if !inst.states.remove(p) {
+                    return Err(not_ours(p));
+                }
+                // SAFETY: non-NULL out-pointer from the host.
+                unsafe { *fmu_state = null_mut() };
+            }
+            Ok(Status::Ok)
+        },
+    )
 }
 
 pub unsafe fn serialized_fmu_state_size<M: Model>(
@@ -556,9 +573,8 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
     run(
         unsafe { instance::<M>(c) },
         &calls::SERIALIZED_FMU_STATE_SIZE,
-        |_| {
-            // SAFETY: module contract.
-            let n = fmustate::serialize(unsafe { saved::<M>(fmu_state) }?).len();
+        |inst| {
+            let n = fmustate::serialize(saved(&inst.states, fmu_state)?).len();
             // SAFETY: NULL or the host's out-pointer.
             if unsafe { ffi::write_out(size, n) } {
                 Ok(Status::Ok)
@@ -579,9 +595,8 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     run(
         unsafe { instance::<M>(c) },
         &calls::SERIALIZE_FMU_STATE,
-        |_| {
-            // SAFETY: module contract.
-            let bytes = fmustate::serialize(unsafe { saved::<M>(fmu_state) }?);
+        |inst| {
+            let bytes = fmustate::serialize(saved(&inst.states, fmu_state)?);
             if size != bytes.len() {
                 return Err(StateError::BufferSize {
                     given: size,
@@ -614,7 +629,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
                 .ok_or_else(|| null("serializedState"))?;
             let saved = fmustate::deserialize(bytes, &inst.core.model, inst.interface)?;
             // SAFETY: module contract.
-            unsafe { store(fmu_state, saved) }?;
+            unsafe { store(inst, fmu_state, saved) }?;
             Ok(Status::Ok)
         },
     )
@@ -886,13 +901,21 @@ pub unsafe fn cancel_step<M: Model>(c: Fmi2Component) -> Status {
     })
 }
 
-/// Status kinds this FMU can answer; everything else is fmi2Discard, as
-/// FMI 2.0 asks for a status the slave cannot provide (it only exists
-/// while an asynchronous step is pending, and fmi2DoStep is synchronous).
-pub unsafe fn get_status<M: Model>(c: Fmi2Component, _kind: c_int, _value: *mut Status) -> Status {
+/// fmi2Discard, with its reason logged, for a status kind this FMU cannot
+/// answer, as FMI 2.0 asks: those statuses only exist while an
+/// asynchronous step is pending, and fmi2DoStep is synchronous.
+fn discard<M: Model>(inst: &Instance<M>, call: &Call, kind: c_int) -> Result<Status, Fault> {
+    inst.log.discard(format_args!(
+        "{}: status kind {kind} not available (fmi2DoStep is synchronous, no step is ever pending)",
+        call.name
+    ));
+    Ok(Status::Discard)
+}
+
+pub unsafe fn get_status<M: Model>(c: Fmi2Component, kind: c_int, _value: *mut Status) -> Status {
     // SAFETY: module contract.
-    run(unsafe { instance::<M>(c) }, &calls::GET_STATUS, |_| {
-        Ok(Status::Discard)
+    run(unsafe { instance::<M>(c) }, &calls::GET_STATUS, |inst| {
+        discard(inst, &calls::GET_STATUS, kind)
     })
 }
 
@@ -907,7 +930,7 @@ pub unsafe fn get_real_status<M: Model>(
         &calls::GET_REAL_STATUS,
         |inst| {
             if kind != FMI2_LAST_SUCCESSFUL_TIME {
-                return Ok(Status::Discard);
+                return discard(inst, &calls::GET_REAL_STATUS, kind);
             }
             // SAFETY: NULL or the host's out-pointer.
             if unsafe { ffi::write_out(value, inst.core.clock.time()) } {
@@ -921,14 +944,14 @@ pub unsafe fn get_real_status<M: Model>(
 
 pub unsafe fn get_integer_status<M: Model>(
     c: Fmi2Component,
-    _kind: c_int,
+    kind: c_int,
     _value: *mut Fmi2Integer,
 ) -> Status {
     // SAFETY: module contract.
     run(
         unsafe { instance::<M>(c) },
         &calls::GET_INTEGER_STATUS,
-        |_| Ok(Status::Discard),
+        |inst| discard(inst, &calls::GET_INTEGER_STATUS, kind),
     )
 }
 
@@ -941,9 +964,9 @@ pub unsafe fn get_boolean_status<M: Model>(
     run(
         unsafe { instance::<M>(c) },
         &calls::GET_BOOLEAN_STATUS,
-        |_| {
+        |inst| {
             if kind != FMI2_TERMINATED {
-                return Ok(Status::Discard);
+                return discard(inst, &calls::GET_BOOLEAN_STATUS, kind);
             }
             // The model never asks to end the simulation.
             // SAFETY: NULL or the host's out-pointer.
@@ -958,13 +981,13 @@ pub unsafe fn get_boolean_status<M: Model>(
 
 pub unsafe fn get_string_status<M: Model>(
     c: Fmi2Component,
-    _kind: c_int,
+    kind: c_int,
     _value: *mut Fmi2String,
 ) -> Status {
     // SAFETY: module contract.
     run(
         unsafe { instance::<M>(c) },
         &calls::GET_STRING_STATUS,
-        |_| Ok(Status::Discard),
+        |inst| discard(inst, &calls::GET_STRING_STATUS, kind),
     )
 }

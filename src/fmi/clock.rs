@@ -12,6 +12,11 @@ use thiserror::Error;
 /// time (1e-7 tick after 11 days at 1 ms), far below this.
 pub const STEP_TOLERANCE: f64 = 1e-6;
 
+/// [tick] Most ticks a clock counts, 2^53: beyond it the tick position
+/// that host times are compared with is no longer an exact `f64` (and a
+/// step to there would run for hundreds of millennia at 1 ms).
+pub const MAX_TICKS: u64 = 1 << 53;
+
 /// [tick] Largest tolerance on a communication point: whatever the
 /// rounding, a time is never matched to a tick it is a quarter tick from.
 const MAX_POINT_TOLERANCE: f64 = 0.25;
@@ -26,6 +31,10 @@ pub enum ClockError {
     PointMismatch { t: f64, expected: f64, ticks: u64 },
     #[error("time {0} s is not finite")]
     NotFinite(f64),
+    #[error("time {t} s is too late: more than 2^53 ticks after the start time {start} s")]
+    TooLate { t: f64, start: f64 },
+    #[error("communication step size {h} s is too large: {ticks} ticks from tick {from}, the clock counts at most 2^53")]
+    TooLarge { h: f64, ticks: f64, from: u64 },
 }
 
 /// The instance's time: start time plus a tick count.
@@ -98,6 +107,13 @@ impl Clock {
                 ticks,
             });
         }
+        if n > MAX_TICKS.saturating_sub(self.ticks) as f64 {
+            return Err(ClockError::TooLarge {
+                h,
+                ticks: n,
+                from: self.ticks,
+            });
+        }
         Ok(n as u64)
     }
 
@@ -113,6 +129,21 @@ impl Clock {
     /// [tick] position of host time `t` relative to the start.
     fn position(&self, t: f64) -> f64 {
         (t - self.start) / self.ts
+    }
+
+    /// Check a host time (`fmi2SetTime`): finite, and within the ticks the
+    /// clock counts (a sampled model steps to every tick up to it).
+    pub fn check_time(&self, t: f64) -> Result<(), ClockError> {
+        if !t.is_finite() {
+            return Err(ClockError::NotFinite(t));
+        }
+        if self.position(t) > MAX_TICKS as f64 {
+            return Err(ClockError::TooLate {
+                t,
+                start: self.start,
+            });
+        }
+        Ok(())
     }
 
     /// Check that the host's `currentCommunicationPoint` is the instance's
@@ -176,6 +207,37 @@ mod tests {
         ));
         assert!(matches!(
             c.ticks_in(f64::NAN),
+            Err(ClockError::NotFinite(_))
+        ));
+    }
+
+    #[test]
+    fn a_step_beyond_two_to_the_53_ticks_is_refused_not_run_forever() {
+        let c = Clock::new(1e-3);
+        for h in [1e300, f64::MAX, 1e14] {
+            assert!(
+                matches!(c.ticks_in(h), Err(ClockError::TooLarge { .. })),
+                "{h}"
+            );
+        }
+        let late = Clock::from_parts(1e-3, 0.0, MAX_TICKS - 1);
+        assert_eq!(late.ticks_in(1e-3), Ok(1));
+        assert!(late.ticks_in(2e-3).is_err());
+        assert!(Clock::from_parts(1e-3, 0.0, u64::MAX)
+            .ticks_in(1e-3)
+            .is_err());
+    }
+
+    #[test]
+    fn a_time_beyond_two_to_the_53_ticks_is_refused() {
+        let c = Clock::new(1e-3);
+        assert_eq!(c.check_time(1e6), Ok(()));
+        assert!(matches!(
+            c.check_time(1e300),
+            Err(ClockError::TooLate { .. })
+        ));
+        assert!(matches!(
+            c.check_time(f64::NAN),
             Err(ClockError::NotFinite(_))
         ));
     }

@@ -24,9 +24,11 @@
 //! Reading checks every field in order and refuses a state from another
 //! model, build or version, a truncated record and trailing bytes.
 
+use std::ffi::c_void;
+
 use thiserror::Error;
 
-use super::clock::Clock;
+use super::clock::{Clock, MAX_TICKS};
 use super::instance::{Core, HeldInputs};
 use super::model::{Model, ModelError};
 use super::state::{Interface, State};
@@ -40,6 +42,55 @@ pub const FORMAT_VERSION: u32 = 1;
 pub struct FmuState<M> {
     pub core: Core<M>,
     pub interface: Interface,
+}
+
+/// The FMU states an instance handed out and that are not freed yet.
+///
+/// The host's `fmi2FMUstate` is looked up here by address and never
+/// dereferenced: a pointer from another instance or another FMU, a freed
+/// state or any other pointer is refused with a message instead of being
+/// read as a state (FMI 2.0 only passes an instance its own states; they
+/// move between instances serialized). `fmi2FreeInstance` frees the
+/// states the host left.
+pub struct Saved<M> {
+    live: Vec<Box<FmuState<M>>>,
+}
+
+impl<M> Default for Saved<M> {
+    fn default() -> Self {
+        Self { live: Vec::new() }
+    }
+}
+
+impl<M> Saved<M> {
+    /// Keep `state`; the returned address is its host handle.
+    pub fn insert(&mut self, state: FmuState<M>) -> *mut c_void {
+        let state = Box::new(state);
+        let handle = std::ptr::from_ref::<FmuState<M>>(&*state).cast_mut().cast();
+        self.live.push(state);
+        handle
+    }
+
+    fn position(&self, handle: *mut c_void) -> Option<usize> {
+        self.live
+            .iter()
+            .position(|s| std::ptr::eq(&**s, handle.cast::<FmuState<M>>()))
+    }
+
+    pub fn get(&self, handle: *mut c_void) -> Option<&FmuState<M>> {
+        self.position(handle).map(|i| &*self.live[i])
+    }
+
+    pub fn get_mut(&mut self, handle: *mut c_void) -> Option<&mut FmuState<M>> {
+        self.position(handle).map(|i| &mut *self.live[i])
+    }
+
+    /// Free the state behind `handle`; `false` if it is not one of ours.
+    pub fn remove(&mut self, handle: *mut c_void) -> bool {
+        self.position(handle)
+            .map(|i| self.live.swap_remove(i))
+            .is_some()
+    }
 }
 
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -83,6 +134,8 @@ pub enum StateError {
     Model(ModelError),
     #[error("buffer of {given} bytes for a serialized FMU state of {needed} bytes")]
     BufferSize { given: usize, needed: usize },
+    #[error("FMUstate {0} is not a state of this instance (freed, or from another instance or FMU; states move between instances serialized)")]
+    NotOurs(String),
 }
 
 /// Serialize a saved state.
@@ -269,6 +322,13 @@ pub fn deserialize<M: Model>(
             value: format!("start {start}, time {time}"),
         });
     }
+    let clock = Clock::from_parts(M::SAMPLE_TIME, start, ticks);
+    if ticks > MAX_TICKS || clock.check_time(time).is_err() {
+        return Err(StateError::Invalid {
+            field: "time",
+            value: format!("tick {ticks}, time {time} (more than 2^53 ticks)"),
+        });
+    }
     let latched = flag("held inputs latched", r.u8("held inputs latched")?)?;
     let template_held = HeldInputsShape::of::<M>();
     let n = r.count("held Real inputs", template_held.real)?;
@@ -297,7 +357,7 @@ pub fn deserialize<M: Model>(
         core: Core {
             model,
             state,
-            clock: Clock::from_parts(M::SAMPLE_TIME, start, ticks),
+            clock,
             time,
             held: HeldInputs {
                 real,
@@ -323,5 +383,41 @@ impl HeldInputsShape {
             real: inputs(M::VARIABLES, VarType::Real).count(),
             boolean: inputs(M::VARIABLES, VarType::Boolean).count(),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn state(time: f64) -> FmuState<()> {
+        FmuState {
+            core: Core {
+                model: (),
+                state: State::Instantiated,
+                clock: Clock::new(1e-3),
+                time,
+                held: HeldInputs {
+                    real: Vec::new(),
+                    boolean: Vec::new(),
+                    latched: false,
+                },
+            },
+            interface: Interface::CoSimulation,
+        }
+    }
+
+    #[test]
+    fn only_live_states_of_this_instance_are_found_and_freed() {
+        let (mut mine, mut other) = (Saved::default(), Saved::default());
+        let a = mine.insert(state(1.0));
+        let b = other.insert(state(2.0));
+        assert_eq!(mine.get(a).map(|s| s.core.time), Some(1.0));
+        assert!(mine.get(b).is_none(), "another instance's state");
+        let mut junk = 0u64;
+        assert!(mine.get(std::ptr::from_mut(&mut junk).cast()).is_none());
+        assert!(!mine.remove(b));
+        assert!(mine.remove(a));
+        assert!(mine.get(a).is_none() && !mine.remove(a), "freed");
     }
 }

@@ -6,7 +6,7 @@ use std::fmt;
 
 use super::clock::{Clock, ClockError};
 use super::ffi::{Fmi2EventInfo, Status, FMI2_FALSE, FMI2_TRUE};
-use super::fmustate::StateError;
+use super::fmustate::{Saved, StateError};
 use super::log::{Logger, UnknownCategory};
 use super::model::{Kind, Model, ModelError, VarType};
 use super::state::{Interface, State};
@@ -44,7 +44,7 @@ fault_from!(
 impl From<UnknownCategory> for Fault {
     fn from(e: UnknownCategory) -> Self {
         Fault(format!(
-            "unknown log category {:?} (this FMU logs logEvents, logStatusWarning, logStatusError, logStatusFatal, logAll)",
+            "unknown log category {:?} (this FMU logs logEvents, logStatusWarning, logStatusDiscard, logStatusError, logStatusFatal, logAll)",
             e.0
         ))
     }
@@ -93,6 +93,8 @@ pub struct Instance<M: Model> {
     pub core: Core<M>,
     pub interface: Interface,
     pub log: Logger,
+    /// FMU states handed to the host, freed with the instance.
+    pub states: Saved<M>,
 }
 
 impl<M: Model> Instance<M> {
@@ -107,6 +109,7 @@ impl<M: Model> Instance<M> {
             },
             interface,
             log,
+            states: Saved::default(),
         }
     }
 
@@ -185,9 +188,7 @@ impl<M: Model> Instance<M> {
 
     /// `fmi2SetTime`.
     pub fn set_time(&mut self, t: f64) -> Result<(), Fault> {
-        if !t.is_finite() {
-            return Err(ClockError::NotFinite(t).into());
-        }
+        self.core.clock.check_time(t)?;
         self.core.time = t;
         Ok(())
     }

@@ -1,7 +1,7 @@
 //! Logging through the host's callback. Only the standard categories of
 //! FMI 2.0 are used (the packager writes [`CATEGORIES`] into
 //! `<LogCategories>`). Errors are always reported, as FMI asks for every
-//! fmi2Error; events and warnings only when the host switched their
+//! fmi2Error and fmi2Discard; events and warnings only when the host switched their
 //! category on, and then nothing is formatted unless it will be sent.
 
 use std::ffi::{CStr, CString};
@@ -30,6 +30,12 @@ pub const LOG_STATUS_WARNING: Category = Category {
     bit: 1 << 1,
     c_name: c"logStatusWarning",
 };
+pub const LOG_STATUS_DISCARD: Category = Category {
+    name: "logStatusDiscard",
+    description: "Discarded calls, e.g. a status inquiry with no step pending (always logged)",
+    bit: 1 << 4,
+    c_name: c"logStatusDiscard",
+};
 pub const LOG_STATUS_ERROR: Category = Category {
     name: "logStatusError",
     description: "Errors: illegal calls, refused inputs, failed steps (always logged)",
@@ -45,14 +51,15 @@ pub const LOG_STATUS_FATAL: Category = Category {
 pub const LOG_ALL: Category = Category {
     name: "logAll",
     description: "All of the above",
-    bit: 0b1111,
+    bit: 0b1_1111,
     c_name: c"logAll",
 };
 
 /// The categories this FMU logs, in XML order.
-pub const CATEGORIES: [Category; 5] = [
+pub const CATEGORIES: [Category; 6] = [
     LOG_EVENTS,
     LOG_STATUS_WARNING,
+    LOG_STATUS_DISCARD,
     LOG_STATUS_ERROR,
     LOG_STATUS_FATAL,
     LOG_ALL,
@@ -118,6 +125,12 @@ impl Logger {
     /// Log an error (always sent).
     pub fn error(&self, message: fmt::Arguments<'_>) {
         self.send(Status::Error, LOG_STATUS_ERROR, message);
+    }
+
+    /// Log why a call answers fmi2Discard (always sent, like errors: the
+    /// host gets a non-OK status and must be able to see why).
+    pub fn discard(&self, message: fmt::Arguments<'_>) {
+        self.send(Status::Discard, LOG_STATUS_DISCARD, message);
     }
 
     /// Log a warning if `logStatusWarning` is on.
