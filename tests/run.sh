@@ -41,6 +41,24 @@ echo "== FMUs: target/fmu/ (shipped) and target/fmu-fixture/ (test-only fixture)
 cargo run --release -q -p fmu-build
 cargo run --release -q -p fmu-build -- --fixture
 
+echo "== fmi-fuzz: the FMUs' C ABI (tests/fmi-fuzz): random call sequences, 64 threads"
+cargo build --release -q -p wishbone-fmi-fuzz
+fuzz=target/release/fmi-fuzz
+"$fuzz" fuzz --seed 1 --sequences 100000 --timeout 20 target/fmu/*.fmu
+"$fuzz" threads --threads 64 --ticks 3000 target/fmu/*.fmu
+
+echo "== valgrind memcheck: the fuzzer and 1000 instantiate/free cycles per FMU"
+# Only definite and indirect leaks count: Rust's std keeps a few bytes
+# still reachable until exit.
+if command -v valgrind >/dev/null; then
+    memcheck=(valgrind --error-exitcode=99 --leak-check=full
+        --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect)
+    "${memcheck[@]}" "$fuzz" fuzz --seed 1 --sequences 2000 --timeout 300 target/fmu/*.fmu
+    "${memcheck[@]}" "$fuzz" cycles --count 1000 target/fmu/*.fmu
+else
+    echo "SKIPPED: valgrind is not installed (apt-get install valgrind; .ci/run installs it)"
+fi
+
 echo "== maneuver hub loads and physics targets (target/data/), for the comparison"
 cargo build --release -q --bin wishbone
 target/release/wishbone maneuvers --out target/data --no-plots
