@@ -12,8 +12,10 @@
 //! `fmi2Status` (0..=4), an instantiation with bad arguments gave NULL and
 //! one with good ones an instance, every non-OK status of a call with an
 //! instance came with at least one message through that instance's logger
-//! (a call with a NULL instance has no logger to use), and every message
-//! is a well-formed printf format. Which status a call gets is not checked.
+//! (a call with a NULL instance has no logger to use; an fmi2Warning while
+//! the host has `logStatusWarning` switched off may stay silent, as FMI 2.0
+//! allows, and is counted apart), and every message is a well-formed printf
+//! format. Which status a call gets is not checked.
 //!
 //! Not fuzzed, because no FMU can detect them without global state: a
 //! freed or foreign `fmi2Component`, arrays shorter than their length
