@@ -21,8 +21,11 @@
 //! freed or foreign `fmi2Component`, arrays shorter than their length
 //! argument, and strings without a NUL.
 
+mod instances;
 mod ops;
 mod pick;
+mod states;
+mod values;
 
 use std::ffi::{c_int, CString};
 
