@@ -312,7 +312,15 @@ fn a_combination_of_in_range_inputs_never_trained_on_drops_in_envelope() {
     // its end: each value inside its own training range (95 % of the way
     // to its limit), together nowhere in the training data.
     let at = |c: usize, w: f64| file.lo[c] + w * (file.hi[c] - file.lo[c]);
-    let u = [at(0, 0.05), at(1, 0.95), at(2, 0.05), 0.0, 0.0, 0.0, at(6, 0.95)];
+    let u = [
+        at(0, 0.05),
+        at(1, 0.95),
+        at(2, 0.05),
+        0.0,
+        0.0,
+        0.0,
+        at(6, 0.95),
+    ];
     for (vr, &v) in u.iter().enumerate() {
         fmu.set_real(vr as u32, v).unwrap();
     }
@@ -320,24 +328,31 @@ fn a_combination_of_in_range_inputs_never_trained_on_drops_in_envelope() {
     assert!(!fmu.get_boolean(0).unwrap());
     let w = fmu.take_warning().expect("one advisory");
     assert!(matches!(w, Warning::NovelCombination { .. }), "{w:?}");
-    assert!(w.to_string().contains("together unlike the training data"), "{w}");
+    assert!(
+        w.to_string().contains("together unlike the training data"),
+        "{w}"
+    );
 }
 
 #[test]
 fn positions_and_angles_are_the_q_lca_network_through_the_exact_kinematics() {
     let mut fmu = started();
-    let map = wishbone::narx::pose::PoseMap::new(wishbone::physics::Suspension::default_front_left());
+    let map =
+        wishbone::narx::pose::PoseMap::new(wishbone::physics::Suspension::default_front_left());
     for k in 0..500 {
         let t = k as f64 * 1e-3;
-        fmu.set_real(vr("F_wc_z"), STATIC_F_WC_Z + 200.0 * (9.0 * t).sin()).unwrap();
+        fmu.set_real(vr("F_wc_z"), STATIC_F_WC_Z + 200.0 * (9.0 * t).sin())
+            .unwrap();
         fmu.step(NarxFmu::SAMPLE_TIME).unwrap();
     }
     // s_rack stayed 0, so the rack is at 0 and the pose is the map's.
     let q = fmu.get_real(vr("q_lca")).unwrap();
     let want = map.outputs(q).unwrap();
-    for (i, name) in ["r_wc_x", "r_wc_y", "r_wc_z", "q_lca", "l_sd", "toe", "camber"]
-        .iter()
-        .enumerate()
+    for (i, name) in [
+        "r_wc_x", "r_wc_y", "r_wc_z", "q_lca", "l_sd", "toe", "camber",
+    ]
+    .iter()
+    .enumerate()
     {
         assert_eq!(fmu.get_real(vr(name)).unwrap(), want[i], "{name}");
     }

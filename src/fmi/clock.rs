@@ -20,6 +20,11 @@ use thiserror::Error;
 /// below this.
 pub const ROUND_OFF: f64 = 1e-6;
 
+/// [tick] Most ticks a clock counts, 2^53: beyond it the tick position
+/// that host times are compared with is no longer an exact `f64` (and a
+/// step to there would run for hundreds of millennia at 1 ms).
+pub const MAX_TICKS: u64 = 1 << 53;
+
 /// [tick] Largest tolerance on a communication point: whatever the
 /// rounding, a time is never matched to a tick it is a quarter tick from.
 const MAX_POINT_TOLERANCE: f64 = 0.25;
@@ -32,8 +37,10 @@ pub enum ClockError {
     PointMismatch { t: f64, expected: f64 },
     #[error("time {0} s is not finite")]
     NotFinite(f64),
-    #[error("communication step size {h} s would take the time beyond what a tick count holds")]
-    TooLong { h: f64 },
+    #[error("time {t} s is too late: more than 2^53 ticks after the start time {start} s")]
+    TooLate { t: f64, start: f64 },
+    #[error("communication step size {h} s is too large: {ticks} ticks from tick {from}, the clock counts at most 2^53")]
+    TooLarge { h: f64, ticks: f64, from: u64 },
 }
 
 /// What one communication step does: the sample ticks it reaches, and
@@ -136,6 +143,21 @@ impl Clock {
         (t - self.start) / self.ts
     }
 
+    /// Check a host time (`fmi2SetTime`): finite, and within the ticks the
+    /// clock counts (a sampled model steps to every tick up to it).
+    pub fn check_time(&self, t: f64) -> Result<(), ClockError> {
+        if !t.is_finite() {
+            return Err(ClockError::NotFinite(t));
+        }
+        if self.position(t) > MAX_TICKS as f64 {
+            return Err(ClockError::TooLate {
+                t,
+                start: self.start,
+            });
+        }
+        Ok(())
+    }
+
     /// Check that the host's `currentCommunicationPoint` is the instance's
     /// own time.
     pub fn check_point(&self, t: f64) -> Result<(), ClockError> {
@@ -164,8 +186,12 @@ impl Clock {
         }
         self.check_point(t)?;
         let end = self.position(t + h);
-        if !end.is_finite() || end >= u64::MAX as f64 {
-            return Err(ClockError::TooLong { h });
+        if !end.is_finite() || end > MAX_TICKS as f64 {
+            return Err(ClockError::TooLarge {
+                h,
+                ticks: end - self.ticks as f64,
+                from: self.ticks,
+            });
         }
         let mut last = end.floor() as u64;
         if self.reached(t + h, last + 1) {
@@ -273,7 +299,39 @@ mod tests {
         ));
         assert!(matches!(
             c.plan(0.0, 1e300),
-            Err(ClockError::TooLong { .. })
+            Err(ClockError::TooLarge { .. })
+        ));
+    }
+
+    #[test]
+    fn a_step_beyond_two_to_the_53_ticks_is_refused_not_run_forever() {
+        let c = Clock::new(1e-3);
+        for h in [1e300, f64::MAX, 1e14] {
+            assert!(
+                matches!(c.plan(0.0, h), Err(ClockError::TooLarge { .. })),
+                "{h}"
+            );
+        }
+        let late = Clock::from_parts(1e-3, 0.0, MAX_TICKS - 1, 0.0);
+        assert!(matches!(
+            late.plan(late.time(), 1.0),
+            Err(ClockError::TooLarge { .. })
+        ));
+        let beyond = Clock::from_parts(1e-3, 0.0, u64::MAX, 0.0);
+        assert!(beyond.plan(beyond.time(), 1e-3).is_err());
+    }
+
+    #[test]
+    fn a_time_beyond_two_to_the_53_ticks_is_refused() {
+        let c = Clock::new(1e-3);
+        assert_eq!(c.check_time(1e6), Ok(()));
+        assert!(matches!(
+            c.check_time(1e300),
+            Err(ClockError::TooLate { .. })
+        ));
+        assert!(matches!(
+            c.check_time(f64::NAN),
+            Err(ClockError::NotFinite(_))
         ));
     }
 

@@ -270,7 +270,8 @@ impl NarxFmu {
         ];
         let susp = Suspension::from_file(&resources.join(SUSPENSION_FILE))
             .map_err(|e| ModelError::Resource(e.to_string()))?;
-        let cells = InputCells::load(&resources.join(ENVELOPE_FILE)).map_err(ModelError::Resource)?;
+        let cells =
+            InputCells::load(&resources.join(ENVELOPE_FILE)).map_err(ModelError::Resource)?;
         Ok(NarxFmu {
             nets,
             pose: PoseMap::new(susp),
@@ -512,7 +513,12 @@ impl Model for NarxFmu {
         if at != values.len() {
             return Err(bad("trailing bytes"));
         }
-        if inputs.iter().chain(&outputs).chain(&rack).any(|v| !v.is_finite()) {
+        if inputs
+            .iter()
+            .chain(&outputs)
+            .chain(&rack)
+            .any(|v| !v.is_finite())
+        {
             return Err(bad("non-finite value"));
         }
         self.pose.set_rack(rack[0], rack[1]);

@@ -117,12 +117,18 @@ impl InputCells {
             )));
         }
         if file.bins != BINS {
-            return Err(fault(format!("`bins` is {}, this FMU reads {BINS}", file.bins)));
+            return Err(fault(format!(
+                "`bins` is {}, this FMU reads {BINS}",
+                file.bins
+            )));
         }
         let row = |name: &str, v: &[f64]| -> Result<Row, String> {
-            let r: Row = v
-                .try_into()
-                .map_err(|_| fault(format!("`{name}` has {} values, expected {CHANNELS}", v.len())))?;
+            let r: Row = v.try_into().map_err(|_| {
+                fault(format!(
+                    "`{name}` has {} values, expected {CHANNELS}",
+                    v.len()
+                ))
+            })?;
             match r.iter().position(|x| !x.is_finite()) {
                 Some(c) => Err(fault(format!("`{name}[{c}]` is not finite"))),
                 None => Ok(r),
@@ -159,11 +165,16 @@ mod tests {
     #[test]
     fn a_combination_never_visited_is_not_contained_though_each_value_was() {
         // Along the diagonal only: (0, 0) .. (1, 1).
-        let rows: Vec<Row> = (0..=100).map(|i| row(i as f64 / 100.0, i as f64 / 100.0)).collect();
+        let rows: Vec<Row> = (0..=100)
+            .map(|i| row(i as f64 / 100.0, i as f64 / 100.0))
+            .collect();
         let cells = InputCells::of(&rows);
         assert!(cells.contains(&row(0.5, 0.5)));
         assert!(cells.contains(&row(0.02, 0.03)));
-        assert!(!cells.contains(&row(0.0, 1.0)), "each channel in range, the pair never seen");
+        assert!(
+            !cells.contains(&row(0.0, 1.0)),
+            "each channel in range, the pair never seen"
+        );
         assert!(!cells.contains(&row(0.9, 0.1)));
         // 8 of the 64 cells of the one plane the data span.
         assert_eq!(cells.share(), 8.0 / BINS.pow(7) as f64);
@@ -178,7 +189,8 @@ mod tests {
         let dir = std::env::temp_dir().join(format!("wishbone-novelty-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
         let path = dir.join("envelope.json");
-        let write = |f: &EnvelopeFile| std::fs::write(&path, serde_json::to_string(f).unwrap()).unwrap();
+        let write =
+            |f: &EnvelopeFile| std::fs::write(&path, serde_json::to_string(f).unwrap()).unwrap();
         let file = cells.to_file("wishbone envelope".into(), vec![]);
         write(&file);
         assert_eq!(InputCells::load(&path).unwrap(), cells);
@@ -189,7 +201,9 @@ mod tests {
         let mut bad = file.clone();
         bad.hi = vec![0.0; 6];
         write(&bad);
-        assert!(InputCells::load(&path).unwrap_err().contains("`hi` has 6 values"));
+        assert!(InputCells::load(&path)
+            .unwrap_err()
+            .contains("`hi` has 6 values"));
         let mut bad = file;
         bad.bins = 4;
         write(&bad);

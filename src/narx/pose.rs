@@ -111,9 +111,9 @@ impl PoseMap {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fmi::model::Model;
     use crate::physics::fmu::PhysicsFmu;
     use crate::physics::outputs::OUTPUT_NAMES;
-    use crate::fmi::model::Model;
 
     #[test]
     fn the_pose_of_the_physics_angle_is_the_physics_pose_and_the_rack_the_same_bits() {
@@ -127,14 +127,18 @@ mod tests {
         for k in 0..400 {
             let s_rack = 0.01 * (k as f64 * 0.02).sin();
             physics.set_real(6, s_rack).unwrap();
-            physics.set_real(2, 700.0 + 300.0 * (k as f64 * 0.05).sin()).unwrap();
+            physics
+                .set_real(2, 700.0 + 300.0 * (k as f64 * 0.05).sin())
+                .unwrap();
             physics.step(STEP).unwrap();
             map.step_rack(s_rack);
             assert_eq!(map.rack().0, physics.get_real(28).unwrap(), "rack at {k}");
             let y = map.outputs(physics.get_real(vr("q_lca")).unwrap()).unwrap();
-            for (i, name) in ["r_wc_x", "r_wc_y", "r_wc_z", "q_lca", "l_sd", "toe", "camber"]
-                .iter()
-                .enumerate()
+            for (i, name) in [
+                "r_wc_x", "r_wc_y", "r_wc_z", "q_lca", "l_sd", "toe", "camber",
+            ]
+            .iter()
+            .enumerate()
             {
                 assert_eq!(y[i], physics.get_real(vr(name)).unwrap(), "{name} at {k}");
             }
