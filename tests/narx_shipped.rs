@@ -7,6 +7,7 @@
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
+use wishbone::excitation::{self, envelope::Envelope, Kind, Spec};
 use wishbone::fmi::model::Model;
 use wishbone::maneuvers::{self, DEFAULT_SEED};
 use wishbone::narx::dataset;
@@ -23,37 +24,71 @@ fn root() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// `racetrack.csv` and `racetrack.targets.csv`, regenerated into a fresh
-/// directory once per test process (the tests run in parallel threads and
-/// share it).
-fn regenerated_racetrack() -> &'static Path {
+/// The training data of record, regenerated into a fresh directory once
+/// per test process (the tests run in parallel threads and share it): the
+/// racetrack from the maneuver generator and every identification signal
+/// from `excitation`, each with its physics targets.
+fn regenerated_data() -> &'static Path {
     static DIR: OnceLock<PathBuf> = OnceLock::new();
     DIR.get_or_init(|| {
         let dir = std::env::temp_dir().join(format!("wishbone-shipped-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
-        let maneuver = maneuvers::generate("racetrack", DEFAULT_SEED).unwrap();
-        let path = maneuver.write_csv(&dir).unwrap();
-        let table = wishbone::data::read_csv(&path, &wishbone::data::MANEUVER_HEADER).unwrap();
-        let targets = reference::simulate(&table).unwrap();
-        let header: Vec<&str> = targets.header.iter().map(String::as_str).collect();
-        let columns: Vec<&[f64]> = targets.columns.iter().map(Vec::as_slice).collect();
-        wishbone::data::write_csv(&dir.join("racetrack.targets.csv"), &header, &columns).unwrap();
+        let mut paths = vec![maneuvers::generate("racetrack", DEFAULT_SEED)
+            .unwrap()
+            .write_csv(&dir)
+            .unwrap()];
+        let envelope = Envelope::default();
+        for kind in Kind::ALL {
+            let x = excitation::generate(&Spec::new(kind, DEFAULT_SEED), &envelope);
+            paths.push(x.write_csv(&dir).unwrap());
+        }
+        for path in paths {
+            let table = wishbone::data::read_csv(&path, &wishbone::data::MANEUVER_HEADER).unwrap();
+            let targets = reference::simulate(&table).unwrap();
+            let header: Vec<&str> = targets.header.iter().map(String::as_str).collect();
+            let columns: Vec<&[f64]> = targets.columns.iter().map(Vec::as_slice).collect();
+            let out = path.with_extension("targets.csv");
+            wishbone::data::write_csv(&out, &header, &columns).unwrap();
+        }
         dir
     })
 }
 
-/// The regenerated racetrack as `model`'s training signals, and the
-/// thesis' 70/15/15 block division of it.
-fn racetrack_for(model: &NarxModel) -> (TrainingData, Division) {
+/// The maneuvers a weights file records as its training data, in order.
+fn trained_on(file: &WeightsFile) -> Vec<String> {
+    file.training
+        .data_files
+        .iter()
+        .map(|f| file_name(&f.path))
+        .filter_map(|n| n.strip_suffix(".csv").map(str::to_string))
+        .filter(|n| !n.ends_with(".targets"))
+        .collect()
+}
+
+/// The regenerated training signals of `file`'s network, and the thesis'
+/// 70/15/15 block division of them.
+fn training_data(file: &WeightsFile, model: &NarxModel) -> (TrainingData, Division) {
     let (data, _) = dataset::load(
-        regenerated_racetrack(),
-        &["racetrack".into()],
+        regenerated_data(),
+        &trained_on(file),
         &model.input_names,
         &model.output_names,
     )
     .unwrap();
     let d = divideblock(data.len(), model.net.arch.max_delay(), (0.7, 0.15, 0.15));
     (data, d)
+}
+
+/// The weights files in `weights/` (not `envelope.json`, the input cells).
+fn weights_files() -> Vec<PathBuf> {
+    let mut files: Vec<PathBuf> = std::fs::read_dir(root().join("weights"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "json"))
+        .filter(|p| !p.ends_with("envelope.json"))
+        .collect();
+    files.sort();
+    files
 }
 
 fn file_name(path: &str) -> String {
@@ -66,14 +101,9 @@ fn file_name(path: &str) -> String {
 
 #[test]
 fn shipped_weights_reproduce_their_recorded_metrics_on_regenerated_data() {
-    let dir = regenerated_racetrack();
-    let mut files: Vec<PathBuf> = std::fs::read_dir(root().join("weights"))
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|e| e == "json"))
-        .collect();
-    files.sort();
-    assert!(files.len() >= 2, "weights/ holds the shipped networks");
+    let dir = regenerated_data();
+    let files = weights_files();
+    assert!(files.len() >= 4, "weights/ holds the shipped networks");
     for path in files {
         let name = path.display();
         let file = WeightsFile::load(&path).unwrap();
@@ -93,7 +123,7 @@ fn shipped_weights_reproduce_their_recorded_metrics_on_regenerated_data() {
             );
         }
 
-        let (data, d) = racetrack_for(&model);
+        let (data, d) = training_data(&file, &model);
         let ny = model.output_names.len();
         let sim = model.simulate_from_targets(&data.u, &data.y, d.start);
         let m = Metrics::of(&sim[d.test.start * ny..], &data.y[d.test.start * ny..], ny);
@@ -136,10 +166,14 @@ fn shipped_weights_reproduce_their_recorded_metrics_on_regenerated_data() {
 /// show one (`narx::settling`).
 #[test]
 fn shipped_networks_settle_after_input_steps() {
-    for resource in NarxFmu::RESOURCES {
+    let networks = NarxFmu::RESOURCES
+        .iter()
+        .filter(|r| r.source.starts_with("weights/") && r.name != "envelope.json");
+    for resource in networks {
         let path = root().join(resource.source);
-        let model = WeightsFile::load(&path).unwrap().to_model(&path).unwrap();
-        let (data, d) = racetrack_for(&model);
+        let file = WeightsFile::load(&path).unwrap();
+        let model = file.to_model(&path).unwrap();
+        let (data, d) = training_data(&file, &model);
         let nu = model.input_names.len();
         let check = settling::check(&model, &data.u[d.train.start * nu..d.train.end * nu]);
         assert!(check.settled(), "{}: {check:?}", resource.source);

@@ -21,7 +21,11 @@ REPORT = ROOT / "target" / "report"
 #: F_lcas 0.0032 on step_steer_1, v_wc 0.0160 on step_steer_1; the issue's
 #: targets are 0.02 and 0.01 for a_wc and F_lcas, the thesis' v_wc 0.26 to
 #: 0.89).
-LIMITS = {"a_wc": 0.025, "F_lcas": 0.005, "v_wc": 0.025}
+LIMITS = {"a_wc": 0.025, "F_lcas": 0.005, "v_wc": 0.025,
+          # The q_lca network through the exact kinematics (measured worst
+          # r_wc 0.0006, q_lca 0.0008 from t = 0; the issue's r_wc target is
+          # 0.01).
+          "r_wc": 0.005, "q_lca": 0.005, "l_sd": 0.005, "toe": 0.005, "camber": 0.005}
 
 
 @pytest.fixture(scope="module")

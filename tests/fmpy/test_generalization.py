@@ -3,10 +3,12 @@ WishbonePhysics on the events of `wishbone generalization` (another car,
 tyre law, driver and roads than the training data), scored from t = 0 and
 t = 1 s into target/report/generalization/.
 
-The NARX figures are recorded (printed, and in the report), not held to a
-threshold: the networks are retrained against this suite later. What is
-asserted is that the suite is complete and that the physics reference is
-finite on every event."""
+The positions and angles (the q_lca network through the exact kinematics)
+are held to thresholds they meet with margin here too; the other figures
+are recorded (printed, and in the report): a_wc, F_lcas and v_wc miss the
+issue's targets on this suite (weights/REPORT.md). Also asserted: the suite
+is complete, the physics reference finite on every event, and the envelope
+monitor flags the events of novel combinations and hardly a good sample."""
 
 from __future__ import annotations
 
@@ -17,6 +19,11 @@ import pytest
 import compare
 
 SUITE = compare.SUITES["generalization"]
+
+#: nMAE from t = 0 and from t = 1 s that every event must stay under
+#: (measured worst: r_wc 0.0024 and q_lca 0.0024 on cleats_30; the issue's
+#: r_wc target is 0.01).
+LIMITS = {"r_wc": 0.005, "q_lca": 0.005, "l_sd": 0.005, "toe": 0.005, "camber": 0.005}
 FMU_DIR = compare.ROOT / "target" / "fmu"
 
 
@@ -60,3 +67,20 @@ def test_physics_reference_is_finite_and_figures_are_recorded(results):
     for name in SUITE.maneuvers:
         assert f"| {name} |" in table
         assert (SUITE.out / f"{name}.png").stat().st_size > 10_000
+
+
+@pytest.mark.parametrize("group", sorted(LIMITS))
+def test_positions_and_angles_generalize(results, group):
+    for name in SUITE.maneuvers:
+        for key in ("from_0s", "from_1s"):
+            assert results[name][key][group]["nmae_overall"] <= LIMITS[group], (name, key, group)
+
+
+def test_the_envelope_monitor_flags_novel_combinations_and_few_good_samples(results):
+    # The slalom and the brake in a turn combine loads the racetrack never
+    # does; a good sample flagged is a false alarm.
+    for name in ("slalom_60", "brake_in_turn"):
+        assert results[name]["in_envelope_fraction"] < 0.9, name
+    good = sum(r["monitor"]["good"] for r in results.values())
+    false = sum(r["monitor"]["good_flagged"] for r in results.values())
+    assert false <= 0.05 * good, (false, good)
