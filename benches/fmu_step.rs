@@ -1,7 +1,8 @@
 //! One 1 ms HIL cycle of each FMU through the FMI 2.0 C entry points
 //! (`wishbone::fmi::api`, which the exported `fmi2*` symbols call one to
 //! one): `fmi2SetReal` (the inputs) + `fmi2DoStep(1 ms)` + `fmi2GetReal`
-//! (the outputs), for WishboneNarx and WishbonePhysics in one run, their
+//! (all 16 Real outputs, the full set both FMUs share) + `fmi2GetBoolean`
+//! (in_envelope, WishboneNarx), for WishboneNarx and WishbonePhysics in one run, their
 //! ratio, and the test fixture `Lag` (six first-order lags, a few
 //! multiply-adds), whose cycle is the FMI layer's own cost.
 
@@ -93,28 +94,34 @@ fn hub_loads(k: u64) -> [f64; 7] {
 /// (the sines would otherwise be a quarter of the NARX cycle).
 const TABLE: usize = 6283;
 
+/// Real outputs read per cycle: a_wc .. camber, value references 7..=22.
+const N_Y: usize = 16;
+
 /// A started instance and the value references one cycle sets and reads.
 struct Rig<M: Model> {
     c: Fmi2Component,
     u_vr: &'static [u32],
     y_vr: &'static [u32],
+    /// Boolean output read each cycle (in_envelope), if the model has one.
+    flag_vr: Option<u32>,
     k: u64,
     model: std::marker::PhantomData<M>,
 }
 
 impl<M: Model> Rig<M> {
-    fn new(u_vr: &'static [u32], y_vr: &'static [u32]) -> Self {
+    fn new(u_vr: &'static [u32], y_vr: &'static [u32], flag_vr: Option<u32>) -> Self {
         Rig {
             c: started::<M>(),
             u_vr,
             y_vr,
+            flag_vr,
             k: 0,
             model: std::marker::PhantomData,
         }
     }
 
     /// One cycle on the next table row; panics if the FMU refused it.
-    fn cycle(&mut self, table: &[[f64; 7]], y: &mut [f64; 9]) {
+    fn cycle(&mut self, table: &[[f64; 7]], y: &mut [f64; N_Y]) {
         let u = &table[self.k as usize % TABLE];
         let (nu, ny) = (self.u_vr.len(), self.y_vr.len());
         // SAFETY: our live instance and arrays of the stated lengths.
@@ -122,7 +129,13 @@ impl<M: Model> Rig<M> {
             let s1 = api::set_real::<M>(self.c, self.u_vr.as_ptr(), nu, black_box(u.as_ptr()));
             let s2 = api::do_step::<M>(self.c, self.k as f64 * 1e-3, 1e-3, FMI2_TRUE);
             let s3 = api::get_real::<M>(self.c, self.y_vr.as_ptr(), ny, y.as_mut_ptr());
-            assert!(s1 == Status::Ok && s2 == Status::Ok && s3 == Status::Ok);
+            let mut flag = FMI2_FALSE;
+            let s4 = match self.flag_vr {
+                Some(vr) => api::get_boolean::<M>(self.c, &vr, 1, &mut flag),
+                None => Status::Ok,
+            };
+            assert!(s1 == Status::Ok && s2 == Status::Ok && s3 == Status::Ok && s4 == Status::Ok);
+            black_box(flag);
         }
         self.k += 1;
         black_box(y);
@@ -130,7 +143,7 @@ impl<M: Model> Rig<M> {
 
     /// Mean wall time of `steps` cycles [s].
     fn per_step(&mut self, table: &[[f64; 7]], steps: u64) -> f64 {
-        let mut y = [0.0; 9];
+        let mut y = [0.0; N_Y];
         let t = Instant::now();
         for _ in 0..steps {
             self.cycle(table, &mut y);
@@ -145,7 +158,7 @@ impl<M: Model> Rig<M> {
             self.u_vr.len(),
             self.y_vr.len()
         );
-        let mut y = [0.0; 9];
+        let mut y = [0.0; N_Y];
         c.bench_function(&name, |b| b.iter(|| self.cycle(table, &mut y)));
     }
 }
@@ -159,11 +172,11 @@ impl<M: Model> Drop for Rig<M> {
 
 fn steps(c: &mut Criterion) {
     const HUB_U: [u32; 7] = [0, 1, 2, 3, 4, 5, 6];
-    const HUB_Y: [u32; 9] = [7, 8, 9, 10, 11, 12, 13, 14, 15];
+    const HUB_Y: [u32; N_Y] = [7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22];
     let table: Vec<[f64; 7]> = (0..TABLE as u64).map(hub_loads).collect();
-    let mut narx = Rig::<NarxFmu>::new(&HUB_U, &HUB_Y);
-    let mut physics = Rig::<PhysicsFmu>::new(&HUB_U, &HUB_Y);
-    let mut layer = Rig::<Lag>::new(&[0, 1, 2, 3, 4, 5], &[6, 7, 8, 9, 10, 11]);
+    let mut narx = Rig::<NarxFmu>::new(&HUB_U, &HUB_Y, Some(0));
+    let mut physics = Rig::<PhysicsFmu>::new(&HUB_U, &HUB_Y, None);
+    let mut layer = Rig::<Lag>::new(&[0, 1, 2, 3, 4, 5], &[6, 7, 8, 9, 10, 11], None);
     narx.bench(c, &table);
     physics.bench(c, &table);
     layer.bench(c, &table);

@@ -16,6 +16,19 @@ pub const MANEUVER_HEADER: [&str; 8] = [
     "time", "F_wc_x", "F_wc_y", "F_wc_z", "M_wc_x", "M_wc_y", "M_wc_z", "s_rack",
 ];
 
+/// The first non-finite value of a maneuver's hub loads and rack command,
+/// as (row, channel name of [`MANEUVER_HEADER`]): what a generator refuses
+/// to write.
+pub fn first_non_finite(hub: &[Vec<f64>; 6], s_rack: &[f64]) -> Option<(usize, &'static str)> {
+    let channels = hub.iter().map(Vec::as_slice).chain(std::iter::once(s_rack));
+    channels.enumerate().find_map(|(c, column)| {
+        column
+            .iter()
+            .position(|v| !v.is_finite())
+            .map(|i| (i, MANEUVER_HEADER[c + 1]))
+    })
+}
+
 /// Sample time of every data file [s].
 pub const SAMPLE_TIME: f64 = 1e-3;
 

@@ -28,7 +28,7 @@ pub mod vehicle;
 
 pub use events::EVENTS;
 
-use crate::data::{write_csv, DataError, MANEUVER_HEADER, SAMPLE_TIME};
+use crate::data::{first_non_finite, write_csv, DataError, MANEUVER_HEADER, SAMPLE_TIME};
 use crate::maneuvers::filter::LowPass;
 use std::path::{Path, PathBuf};
 use vehicle::{Vehicle, VehicleParams, FL};
@@ -189,17 +189,14 @@ fn hub_loads(snap: &vehicle::Snapshot, car: &Vehicle) -> ([f64; 6], bool) {
 
 /// Refuse an event with a non-finite load or rack value, naming where.
 fn check_finite(ev: &Event) -> Result<(), SuiteError> {
-    let channels = ev.hub.iter().chain(std::iter::once(&ev.s_rack));
-    for (c, column) in channels.enumerate() {
-        if let Some(i) = column.iter().position(|v| !v.is_finite()) {
-            return Err(SuiteError::Diverged {
-                name: ev.name.clone(),
-                time: ev.time[i],
-                channel: MANEUVER_HEADER[c + 1],
-            });
-        }
+    match first_non_finite(&ev.hub, &ev.s_rack) {
+        Some((i, channel)) => Err(SuiteError::Diverged {
+            name: ev.name.clone(),
+            time: ev.time[i],
+            channel,
+        }),
+        None => Ok(()),
     }
-    Ok(())
 }
 
 impl Event {

@@ -24,7 +24,7 @@ pub mod vehicle;
 pub use events::EVENTS;
 pub use sim::Record;
 
-use crate::data::{write_csv, DataError, MANEUVER_HEADER};
+use crate::data::{first_non_finite, write_csv, DataError, MANEUVER_HEADER};
 use std::path::{Path, PathBuf};
 
 /// [-] default seed of the road profile
@@ -79,17 +79,14 @@ pub fn generate_scaled(
 
 /// Refuse a record with a non-finite load or rack value, naming where.
 fn check_finite(name: &str, r: &Record) -> Result<(), ManeuverError> {
-    let channels = r.hub_fl.iter().chain(std::iter::once(&r.s_rack));
-    for (c, column) in channels.enumerate() {
-        if let Some(i) = column.iter().position(|v| !v.is_finite()) {
-            return Err(ManeuverError::Diverged {
-                name: name.to_string(),
-                time: r.time[i],
-                channel: MANEUVER_HEADER[c + 1],
-            });
-        }
+    match first_non_finite(&r.hub_fl, &r.s_rack) {
+        Some((i, channel)) => Err(ManeuverError::Diverged {
+            name: name.to_string(),
+            time: r.time[i],
+            channel,
+        }),
+        None => Ok(()),
     }
-    Ok(())
 }
 
 impl Maneuver {

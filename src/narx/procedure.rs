@@ -216,8 +216,12 @@ impl Report {
 }
 
 /// `a_wc` for `[a_wc_x, a_wc_y, a_wc_z]`: the common prefix before the
-/// component suffix, or the names joined.
+/// component suffix; a single output is its own name (`q_lca`); otherwise
+/// the names joined.
 pub fn output_group(names: &[String]) -> String {
+    if let [one] = names {
+        return one.clone();
+    }
     let stem = |n: &String| n.rsplit_once('_').map(|(s, _)| s.to_string());
     match names.first().and_then(stem) {
         Some(s) if names.iter().all(|n| stem(n).as_deref() == Some(s.as_str())) => s,
