@@ -1,9 +1,11 @@
 //! The resource location of `fmi2Instantiate`: a `file` URI of the FMU's
 //! unpacked `resources/` directory, turned into a path, and the check that
 //! a model only names files inside it.
+//!
+//! The URI's path is bytes after percent-decoding; Unix takes them as
+//! they are, Windows needs them to be UTF-8 and names a drive path
+//! `file:///C:/dir` as `C:/dir`, so one FMU archive works on both.
 
-use std::ffi::OsString;
-use std::os::unix::ffi::OsStringExt;
 use std::path::{Component, Path, PathBuf};
 
 use thiserror::Error;
@@ -20,11 +22,14 @@ pub enum UriError {
     Relative(String),
     #[error("resource location {0:?} has an invalid percent-encoding at byte {1}")]
     BadEscape(String, usize),
+    #[error("resource location {0:?} does not decode to UTF-8, which a Windows path must be")]
+    NotUtf8(String),
 }
 
 /// The path of a `file` URI: `file:///abs`, `file://localhost/abs` and
 /// `file:/abs`, percent-encoded or not (`%20` for a space). A trailing `/`
-/// is kept; it does not change what the path names.
+/// is kept; it does not change what the path names. On Windows
+/// `file:///C:/abs` is `C:/abs`.
 pub fn file_uri_to_path(uri: &str) -> Result<PathBuf, UriError> {
     let rest = match uri.get(..5) {
         Some(scheme) if scheme.eq_ignore_ascii_case("file:") => &uri[5..],
@@ -44,10 +49,38 @@ pub fn file_uri_to_path(uri: &str) -> Result<PathBuf, UriError> {
     if !path.starts_with('/') {
         return Err(UriError::Relative(uri.to_owned()));
     }
+    let path = native_path(path, cfg!(windows));
     let offset = uri.len() - path.len();
     let bytes =
         percent_decode(path).map_err(|at| UriError::BadEscape(uri.to_owned(), offset + at))?;
-    Ok(PathBuf::from(OsString::from_vec(bytes)))
+    path_from_bytes(bytes).ok_or_else(|| UriError::NotUtf8(uri.to_owned()))
+}
+
+/// The URI path as the platform writes it: on Windows (`windows`) the
+/// drive path `/C:/dir` loses its leading `/` (RFC 8089, appendix E.2);
+/// elsewhere `/C:/dir` is an ordinary absolute path and stays.
+fn native_path(path: &str, windows: bool) -> &str {
+    let b = path.as_bytes();
+    let drive = b.len() >= 3 && b[0] == b'/' && b[1].is_ascii_alphabetic() && b[2] == b':';
+    if windows && drive && b.get(3).is_none_or(|&c| c == b'/') {
+        &path[1..]
+    } else {
+        path
+    }
+}
+
+/// A path from decoded URI bytes: any bytes on Unix, where a path is bytes.
+#[cfg(unix)]
+fn path_from_bytes(bytes: Vec<u8>) -> Option<PathBuf> {
+    use std::os::unix::ffi::OsStringExt;
+    Some(PathBuf::from(std::ffi::OsString::from_vec(bytes)))
+}
+
+/// A path from decoded URI bytes: UTF-8 only where paths are UTF-16
+/// (Windows), since a byte string has no lossless meaning there.
+#[cfg(not(unix))]
+fn path_from_bytes(bytes: Vec<u8>) -> Option<PathBuf> {
+    String::from_utf8(bytes).ok().map(PathBuf::from)
 }
 
 /// Decode `%XX` escapes; the error is the byte index of a bad escape
@@ -125,6 +158,16 @@ mod tests {
                 Path::new("/tmp/fmu/resources"),
                 "{uri}"
             );
+        }
+    }
+
+    #[test]
+    fn a_drive_path_loses_its_leading_slash_on_windows_only() {
+        assert_eq!(native_path("/C:/Users/a b/r", true), "C:/Users/a b/r");
+        assert_eq!(native_path("/z:", true), "z:");
+        assert_eq!(native_path("/C:/Users/r", false), "/C:/Users/r");
+        for not_a_drive in ["/tmp/r", "/CD:/r", "/1:/r", "/C:x"] {
+            assert_eq!(native_path(not_a_drive, true), not_a_drive);
         }
     }
 
