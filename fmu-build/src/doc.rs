@@ -7,6 +7,7 @@ use wishbone::fmi::model::{Kind, Variable};
 use wishbone::fmi::xml::{causality_str, real, variability_str};
 
 use crate::fmus::Fmu;
+use crate::platform::Platform;
 
 fn html(s: &str) -> String {
     s.replace('&', "&amp;")
@@ -45,9 +46,10 @@ fn model_exchange_text(fmu: &Fmu) -> String {
     }
 }
 
-/// `documentation/index.html`: what the FMU is, how it steps, every
+/// `documentation/index.html`: what the FMU is, how it steps, the
+/// binaries of this archive (`platforms`) and what they run on, every
 /// variable with unit and description, the units and the resources.
-pub fn index_html(fmu: &Fmu) -> String {
+pub fn index_html(fmu: &Fmu, platforms: &[Platform]) -> String {
     let t = &fmu.table;
     let id = html(t.identifier);
     let dt = real(t.sample_time);
@@ -67,8 +69,16 @@ pub fn index_html(fmu: &Fmu) -> String {
          multiple of it (any other step is refused with fmi2Error and a log message).</li>\n\
          <li>FMI 2.0 Model Exchange: {}.</li>\n\
          <li>FMU state: get, set and serialize are supported.</li>\n\
-         <li>Platform: <code>binaries/linux64/{id}.so</code> (x86_64 Linux).</li>\n</ul>\n",
-        html(&model_exchange_text(fmu))
+         {}</ul>\n",
+        html(&model_exchange_text(fmu)),
+        platforms
+            .iter()
+            .map(|p| format!(
+                "<li>Platform: <code>{}</code> ({}).</li>\n",
+                p.binary_path(&id),
+                p.runs_on()
+            ))
+            .collect::<String>()
     );
     h.push_str(
         "<h2>Variables</h2>\n<table>\n<tr><th>#</th><th>name</th><th>causality</th><th>variability</th>\

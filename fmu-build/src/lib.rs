@@ -1,6 +1,7 @@
 //! The packager behind `cargo run --release -p fmu-build`: builds each
-//! FMU's cdylib, writes its `modelDescription.xml` from the model's
-//! variable table (checked into `modelDescription/`), and zips the `.fmu`.
+//! FMU's cdylib for every chosen platform, writes its `modelDescription.xml`
+//! from the model's variable table (checked into `modelDescription/`), and
+//! zips the `.fmu` files.
 //!
 //! Not for running FMUs: that is the fmpy harness in `tests/fmpy/`.
 
@@ -8,11 +9,15 @@ pub mod archive;
 pub mod cargo;
 pub mod doc;
 pub mod fmus;
+pub mod platform;
+pub mod toolchain;
 
 use std::path::{Path, PathBuf};
 
 use archive::Entry;
 use fmus::Fmu;
+use platform::Platform;
+use toolchain::Toolchain;
 
 /// Why packaging stopped.
 #[derive(Debug, thiserror::Error)]
@@ -109,22 +114,24 @@ pub fn validate(root: &Path, fmu: &Fmu) -> Result<Vec<Entry>, PackError> {
     Ok(files)
 }
 
-/// The entries of `fmu`'s archive, in archive order.
-pub fn entries(fmu: &Fmu, library: Vec<u8>, resources: Vec<Entry>) -> Vec<Entry> {
-    let mut e = vec![
-        Entry {
-            path: "modelDescription.xml".into(),
-            bytes: fmu.model_description().into_bytes(),
-            mode: 0o644,
-        },
-        Entry {
-            path: format!("binaries/linux64/{}.so", fmu.identifier()),
-            bytes: library,
-            mode: 0o755,
-        },
+/// The entries of `fmu`'s archive, in archive order, with one shared
+/// library per platform.
+pub fn entries(fmu: &Fmu, binaries: Vec<(Platform, Vec<u8>)>, resources: Vec<Entry>) -> Vec<Entry> {
+    let platforms: Vec<Platform> = binaries.iter().map(|(p, _)| *p).collect();
+    let mut e = vec![Entry {
+        path: "modelDescription.xml".into(),
+        bytes: fmu.model_description().into_bytes(),
+        mode: 0o644,
+    }];
+    e.extend(binaries.into_iter().map(|(p, bytes)| Entry {
+        path: p.binary_path(fmu.identifier()),
+        bytes,
+        mode: 0o755,
+    }));
+    e.extend([
         Entry {
             path: "documentation/index.html".into(),
-            bytes: doc::index_html(fmu).into_bytes(),
+            bytes: doc::index_html(fmu, &platforms).into_bytes(),
             mode: 0o644,
         },
         // The importer hands this directory to fmi2Instantiate even when it is empty.
@@ -133,22 +140,27 @@ pub fn entries(fmu: &Fmu, library: Vec<u8>, resources: Vec<Entry>) -> Vec<Entry>
             bytes: Vec::new(),
             mode: 0o755,
         },
-    ];
+    ]);
     e.extend(resources);
     e
 }
 
-/// Build, describe and zip `fmu` into `out_dir/<modelIdentifier>.fmu`;
-/// with `check_in`, also write `modelDescription/<modelIdentifier>.xml`.
+/// Build `fmu` with each of `toolchains`, describe it and zip it into
+/// `out_dir/<modelIdentifier>.fmu`, one binary per toolchain; with
+/// `check_in`, also write `modelDescription/<modelIdentifier>.xml`.
 pub fn package(
     root: &Path,
     fmu: &Fmu,
+    toolchains: &[Toolchain],
     out_dir: &Path,
     check_in: bool,
 ) -> Result<PathBuf, PackError> {
     let resources = validate(root, fmu)?;
-    let so = cargo::build_cdylib(root, fmu.package)?;
-    let library = std::fs::read(&so).map_err(io(&so))?;
+    let mut binaries = Vec::new();
+    for t in toolchains {
+        let library = cargo::build_cdylib(root, fmu.package, t)?;
+        binaries.push((t.platform, std::fs::read(&library).map_err(io(&library))?));
+    }
     if check_in {
         let xml_path = checked_in_xml(root, fmu);
         if let Some(dir) = xml_path.parent() {
@@ -158,7 +170,7 @@ pub fn package(
     }
     let out = out_dir.join(format!("{}.fmu", fmu.identifier()));
     let bytes =
-        archive::zip(&entries(fmu, library, resources)).map_err(|source| PackError::Zip {
+        archive::zip(&entries(fmu, binaries, resources)).map_err(|source| PackError::Zip {
             path: out.clone(),
             source,
         })?;

@@ -2,17 +2,23 @@
 //!
 //! ```text
 //! cargo run --release -p fmu-build              build, write modelDescription/, zip target/fmu/*.fmu
-//! cargo run --release -p fmu-build -- --fixture the test-only fixture into target/fmu-fixture/
+//!                                               (linux64 + win64) and target/fmu/aarch64/*.fmu
+//! cargo run --release -p fmu-build -- --platforms linux64,win64   only these binaries
+//! cargo run --release -p fmu-build -- --fixture the test-only fixture (linux64) into target/fmu-fixture/
 //! cargo run --release -p fmu-build -- --check   checked-in XML and README tables match the models
 //! cargo run --release -p fmu-build -- --readme  rewrite the README's variables tables
 //! ```
 
+use std::path::Path;
 use std::process::ExitCode;
 
-use fmu_build::fmus::{FIXTURE, SHIPPED};
+use fmu_build::fmus::{Fmu, FIXTURE, SHIPPED};
+use fmu_build::platform::Platform;
+use fmu_build::toolchain::Toolchain;
 use fmu_build::{check_checked_in, package, workspace_root, write_readme};
 
-const USAGE: &str = "usage: fmu-build [--fixture | --check | --readme]";
+const USAGE: &str =
+    "usage: fmu-build [--platforms linux64,win64,aarch64 | --fixture | --check | --readme]";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -23,8 +29,14 @@ fn main() -> ExitCode {
         .collect::<Vec<_>>()
         .as_slice()
     {
-        [] => package_all(&root, false),
-        ["--fixture"] => package_all(&root, true),
+        [] => package_shipped(&root, &Platform::ALL),
+        ["--platforms", list] => {
+            Platform::parse_list(list).and_then(|platforms| package_shipped(&root, &platforms))
+        }
+        ["--fixture"] => {
+            let out_dir = root.join("target").join("fmu-fixture");
+            package_into(&root, FIXTURE, &[Toolchain::host()], &out_dir, false)
+        }
         ["--check"] => {
             let problems = check_checked_in(&root, SHIPPED);
             if problems.is_empty() {
@@ -53,21 +65,48 @@ fn main() -> ExitCode {
     }
 }
 
-/// Package every FMU of the list; the shipped ones also refresh
-/// `modelDescription/`. Stops at the first refusal.
-fn package_all(root: &std::path::Path, fixture: bool) -> Result<(), String> {
-    let (fmus, out_dir) = if fixture {
-        (FIXTURE, root.join("target").join("fmu-fixture"))
-    } else {
-        (SHIPPED, root.join("target").join("fmu"))
-    };
-    std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
+/// The shipped FMUs for `platforms`, refreshing `modelDescription/`: one
+/// archive per [`Platform::archive_dir`] (`target/fmu/` for linux64 and
+/// win64, `target/fmu/aarch64/`). Every toolchain is found before anything
+/// is built.
+fn package_shipped(root: &Path, platforms: &[Platform]) -> Result<(), String> {
+    let toolchains = Toolchain::find_all(platforms)?;
+    let out = root.join("target").join("fmu");
+    let mut dirs: Vec<&str> = platforms.iter().map(|p| p.archive_dir()).collect();
+    dirs.dedup();
+    for dir in dirs {
+        let group: Vec<Toolchain> = toolchains
+            .iter()
+            .filter(|t| t.platform.archive_dir() == dir)
+            .cloned()
+            .collect();
+        package_into(root, SHIPPED, &group, &out.join(dir), true)?;
+    }
+    Ok(())
+}
+
+/// Package every FMU of `fmus` with `toolchains` into `out_dir`; with
+/// `check_in`, also refresh `modelDescription/`. Stops at the first
+/// refusal; removes `.fmu` files in `out_dir` of FMUs no longer listed.
+fn package_into(
+    root: &Path,
+    fmus: &[Fmu],
+    toolchains: &[Toolchain],
+    out_dir: &Path,
+    check_in: bool,
+) -> Result<(), String> {
+    std::fs::create_dir_all(out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
     for fmu in fmus {
-        let path = package(root, fmu, &out_dir, !fixture).map_err(|e| e.to_string())?;
-        println!("fmu-build: wrote {}", path.display());
+        let path = package(root, fmu, toolchains, out_dir, check_in).map_err(|e| e.to_string())?;
+        let platforms: Vec<&str> = toolchains.iter().map(|t| t.platform.name()).collect();
+        println!(
+            "fmu-build: wrote {} ({})",
+            path.display(),
+            platforms.join(", ")
+        );
     }
     // An FMU dropped from the list must not linger for the harness to test.
-    let listing = std::fs::read_dir(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
+    let listing = std::fs::read_dir(out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
     for entry in listing.filter_map(Result::ok) {
         let path = entry.path();
         let name = entry.file_name().to_string_lossy().into_owned();

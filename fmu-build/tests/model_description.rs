@@ -3,6 +3,7 @@
 
 use fmu_build::archive;
 use fmu_build::fmus::{Fmu, FIXTURE, SHIPPED};
+use fmu_build::platform::Platform;
 use fmu_build::{check_checked_in, entries, validate, workspace_root, PackError};
 use wishbone::fmi::model::Resource;
 
@@ -31,7 +32,8 @@ fn fixture_archive_is_byte_reproducible() {
         let library = b"\x7fELF stand-in for the cdylib".repeat(64);
         let zip = |_| {
             let resources = validate(&root, fmu).expect("fixture resources present");
-            archive::zip(&entries(fmu, library.clone(), resources)).expect("zip")
+            let binaries = vec![(Platform::Linux64, library.clone())];
+            archive::zip(&entries(fmu, binaries, resources)).expect("zip")
         };
         assert_eq!(zip(1), zip(2), "{}", fmu.identifier());
     }
