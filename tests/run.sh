@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Every test of the project: the Rust workspace, then the FMUs as a user's
 # importer sees them (fmpy + pytest in a venv from PyPI, and fmi-sim from
-# crates.io as a second importer).
+# crates.io as a second importer), and their win64 and aarch64 binaries
+# under wine and qemu-user (tests/cross; .ci/run installs the toolchains).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
@@ -37,7 +38,7 @@ if ! grep -qs "^\"fmi-sim $FMI_SIM_VERSION " target/tools/.crates.toml; then
         cargo install --locked --root target/tools fmi-sim --version "$FMI_SIM_VERSION"
 fi
 
-echo "== FMUs: target/fmu/ (shipped) and target/fmu-fixture/ (test-only fixture)"
+echo "== FMUs: target/fmu/ (linux64 + win64), target/fmu/aarch64/ and target/fmu-fixture/ (test-only fixture)"
 cargo run --release -q -p fmu-build
 cargo run --release -q -p fmu-build -- --fixture
 
@@ -49,6 +50,9 @@ for f in target/data/*.csv; do
     [[ "$f" == *.targets.csv ]] || maneuvers+=("$f")
 done
 target/release/wishbone reference "${maneuvers[@]}"
+
+echo "== win64 under wine and aarch64 under qemu-user against linux64, one C master (tests/cross)"
+bash tests/cross/run.sh
 
 echo "== pytest tests/fmpy"
 # The fixture FMU is always there, so pytest never collects nothing (exit 5).

@@ -65,6 +65,9 @@ def test_archive_holds_the_required_entries_only(fmu):
     files = {n for n in names if not n.endswith("/")}
     resources = {n for n in files if n.startswith("resources/")}
     expected = {"modelDescription.xml", f"binaries/linux64/{fmu.identifier}.so", "documentation/index.html"}
+    if fmu.path.parent == SHIPPED_DIR:
+        # The shipped FMUs also carry the Windows DLL (the fixture is linux64 only).
+        expected.add(f"binaries/win64/{fmu.identifier}.dll")
     assert files - resources == expected
     assert all(n.count("/") == 1 for n in resources), resources
     assert len(names) == len(set(names)), "duplicate entries"

@@ -1,0 +1,81 @@
+#!/usr/bin/env bash
+# The FMUs' Windows and aarch64 binaries run from outside, against linux64.
+#
+# One C master (fmi2cs.c), built natively, with mingw-w64 and with the
+# aarch64 gcc, runs each FMU's binary from the unzipped archive on one
+# maneuver: linux64 natively (the reference), win64 under wine, aarch64
+# under qemu-user. Every output must equal the linux64 run's to 1e-9
+# relative (compare.py). Needs the FMUs in target/fmu/ and
+# target/fmu/aarch64/ and the maneuver in target/data/ (tests/run.sh
+# makes both) and Debian's gcc-mingw-w64-x86-64, gcc-aarch64-linux-gnu,
+# libc6-dev-arm64-cross, wine64 and qemu-user-static (.ci/run installs them).
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/../.."
+
+# One maneuver, 1 ms steps: enough to cover both models' dynamics (and an
+# FMU-state replay in the middle) while wine and qemu stay within seconds.
+# A second of the training maneuver from t = 50 s (cornering, braking,
+# steering), re-timed to start at 0: every maneuver starts at zero load,
+# below the NARX training envelope, where the FMU answers fmi2Warning,
+# which a strict master must not take.
+SOURCE=target/data/racetrack.csv
+FROM=50
+H=1e-3
+# 1000 steps on the grid t += 1e-3. Past 1.007 s that grid falls short of
+# every whole millisecond by round-off, so the master's last step to the
+# stop time would be a remainder of about 1e-13 s, which the FMUs refuse
+# until they accept any positive step; then this can become 2.0.
+STOP=1.0
+RTOL=1e-9
+
+work=target/cross
+rm -rf "$work/bin" "$work/fmu" "$work/out"
+mkdir -p "$work/bin/linux64" "$work/bin/win64" "$work/bin/aarch64" "$work/fmu" "$work/out"
+
+cflags=(-std=c99 -O2 -Wall -Wextra -Werror -ffp-contract=off)
+gcc "${cflags[@]}" -o "$work/bin/linux64/fmi2cs" tests/cross/fmi2cs.c -ldl
+aarch64-linux-gnu-gcc "${cflags[@]}" -o "$work/bin/aarch64/fmi2cs" tests/cross/fmi2cs.c -ldl
+x86_64-w64-mingw32-gcc "${cflags[@]}" -static -o "$work/bin/win64/fmi2cs.exe" tests/cross/fmi2cs.c
+x86_64-w64-mingw32-gcc -O2 -Wall -Wextra -Werror -shared \
+    -o "$work/bin/win64/bcryptprimitives.dll" tests/cross/bcryptprimitives.c -lbcrypt
+
+# Debian's wine64 keeps its loader in Wine's library folder, not on PATH.
+wine="$(dpkg -L wine64 | grep -m1 '/wine64$')"
+export WINEPREFIX="$PWD/$work/wineprefix" WINEDEBUG=-all WINEDLLOVERRIDES="mscoree,mshtml="
+if [ ! -d "$WINEPREFIX/drive_c/windows/system32" ]; then
+    "$wine" wineboot --init >/dev/null 2>&1 || true
+fi
+# The test-only ProcessPrng stand-in goes where Windows keeps the real DLL,
+# in this prefix only; it is never part of an FMU.
+cp "$work/bin/win64/bcryptprimitives.dll" "$WINEPREFIX/drive_c/windows/system32/"
+
+MANEUVER="$work/out/racetrack_from_${FROM}s.csv"
+awk -F, -v OFS=, -v from="$FROM" 'NR == 1 { print; next }
+    $1 >= from && $1 <= from + 2 { $1 = sprintf("%.3f", $1 - from); print }' "$SOURCE" > "$MANEUVER"
+
+sysroot=/usr/aarch64-linux-gnu
+status=0
+for fmu in target/fmu/*.fmu; do
+    id="$(basename "$fmu" .fmu)"
+    if unzip -Z1 "$fmu" | grep -qi bcryptprimitives; then
+        echo "$fmu ships the test-only bcryptprimitives.dll"
+        status=1
+    fi
+    # A space in the folder: the resource URI is percent-encoded (file:///Z:/…%20… under wine).
+    unzip -q -o "$fmu" -d "$work/fmu/$id unzipped"
+    unzip -q -o "target/fmu/aarch64/$id.fmu" -d "$work/fmu/$id-aarch64 unzipped"
+    out="$work/out/$id"
+    for run in linux64 win64 aarch64; do
+        start=$(date +%s%N)
+        case "$run" in
+            linux64) "$work/bin/linux64/fmi2cs" "$work/fmu/$id unzipped" "$MANEUVER" "$out.linux64.csv" "$H" "$STOP" ;;
+            # Relative paths: wine maps the working directory to a drive, the master makes them absolute.
+            win64) "$wine" "$work/bin/win64/fmi2cs.exe" "$work/fmu/$id unzipped" "$MANEUVER" "$out.win64.csv" "$H" "$STOP" ;;
+            aarch64) qemu-aarch64-static -L "$sysroot" "$work/bin/aarch64/fmi2cs" \
+                "$work/fmu/$id-aarch64 unzipped" "$MANEUVER" "$out.aarch64.csv" "$H" "$STOP" ;;
+        esac
+        echo "cross: $id on $run took $(( ($(date +%s%N) - start) / 1000000 )) ms"
+    done
+    python3 tests/cross/compare.py "$RTOL" "$out.linux64.csv" "$out.win64.csv" "$out.aarch64.csv" || status=1
+done
+exit "$status"
