@@ -78,4 +78,16 @@ for fmu in target/fmu/*.fmu; do
     done
     python3 tests/cross/compare.py "$RTOL" "$out.linux64.csv" "$out.win64.csv" "$out.aarch64.csv" || status=1
 done
+# The master is strict: a refused input (NaN, fmi2Error) must stop it
+# with exit code 1, naming the call and the status.
+nan="$work/out/nan.csv"
+{ head -n 2 "$MANEUVER"; echo "0.001,nan,0,0,0,0,0,0"; } > "$nan"
+if "$work/bin/linux64/fmi2cs" "$work/fmu/WishbonePhysics unzipped" "$nan" "$work/out/nan.out.csv" "$H" 0.002 \
+        2> "$work/out/nan.log"; then
+    echo "cross: fmi2cs went on after a NaN input"
+    status=1
+elif ! grep -q "error: fmi2SetReal at t = 0.001 returned fmi2Error" "$work/out/nan.log"; then
+    echo "cross: fmi2cs stopped without naming the call and status:"; cat "$work/out/nan.log"
+    status=1
+fi
 exit "$status"
