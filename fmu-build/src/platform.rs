@@ -84,6 +84,16 @@ impl Platform {
         }
     }
 
+    /// Extra `rustc` flags of the platform's build: a PE header carries the
+    /// link time unless told not to, and the archive must be the same
+    /// bytes for the same sources.
+    pub fn rustflags(self) -> Option<&'static str> {
+        match self {
+            Platform::Win64 => Some("-C link-arg=-Wl,--no-insert-timestamp"),
+            Platform::Linux64 | Platform::Aarch64 => None,
+        }
+    }
+
     /// What the binary runs on, for the FMU's documentation (the floors
     /// `tests/fmpy/test_platforms.py` checks).
     pub fn runs_on(self) -> &'static str {

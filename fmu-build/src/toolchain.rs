@@ -48,7 +48,7 @@ impl Toolchain {
                 ])
             };
         };
-        let variable = linker_variable(triple);
+        let variable = target_variable(triple, "LINKER");
         let linker = std::env::var_os(&variable).unwrap_or_else(|| linker.into());
         let linker_found = on_path(&linker).is_some();
         verdict(platform, std_of(triple), linker, linker_found)
@@ -61,6 +61,9 @@ impl Toolchain {
         }
         if let Some((variable, linker)) = &self.linker {
             command.env(variable, linker);
+        }
+        if let (Some(triple), Some(flags)) = (self.platform.triple(), self.platform.rustflags()) {
+            command.env(target_variable(triple, "RUSTFLAGS"), flags);
         }
         if self.build_std {
             command.arg("-Zbuild-std").env("RUSTC_BOOTSTRAP", "1");
@@ -109,7 +112,7 @@ fn verdict(
     }
     Ok(Toolchain {
         platform,
-        linker: Some((linker_variable(triple), linker)),
+        linker: Some((target_variable(triple, "LINKER"), linker)),
         build_std: std == Std::Source,
     })
 }
@@ -141,10 +144,10 @@ fn summarize(results: Vec<Result<Toolchain, Vec<String>>>) -> Result<Vec<Toolcha
     ))
 }
 
-/// Cargo's linker setting for `triple`.
-fn linker_variable(triple: &str) -> String {
+/// Cargo's per-target setting `key` (`LINKER`, `RUSTFLAGS`) for `triple`.
+fn target_variable(triple: &str, key: &str) -> String {
     format!(
-        "CARGO_TARGET_{}_LINKER",
+        "CARGO_TARGET_{}_{key}",
         triple.to_uppercase().replace('-', "_")
     )
 }

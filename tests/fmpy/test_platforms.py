@@ -55,6 +55,12 @@ def test_dll_imports_only_windows_system_dlls(shipped):
     assert imports and imports <= SYSTEM_DLLS, sorted(imports - SYSTEM_DLLS)
 
 
+def test_dll_carries_no_link_time_so_the_archive_is_reproducible(shipped):
+    identifier, main, _ = shipped
+    dump = run("objdump", "-p", str(main / "binaries" / "win64" / f"{identifier}.dll"))
+    assert re.search(r"^Time/Date\s+Thu Jan  1 00:00:00 1970$", dump, re.M), "fmu-build links with --no-insert-timestamp"
+
+
 def test_dll_exports_exactly_the_44_fmi2_functions(shipped):
     identifier, main, _ = shipped
     dump = run("objdump", "-p", str(main / "binaries" / "win64" / f"{identifier}.dll"))
