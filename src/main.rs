@@ -25,6 +25,12 @@ enum Command {
     Train(cli::train::TrainArgs),
     /// Generate the hub-load CSVs and plots of the 12 events
     Maneuvers(cli::maneuvers::Args),
+    /// Identification signals over the hub-load envelope: `excitation_<kind>.csv`.
+    Excitation(cli::excitation::Args),
+    /// Share of the hub-load envelope that maneuver files cover.
+    Coverage(cli::coverage::Args),
+    /// Generate the generalization suite: independent hub loads the trainer never sees
+    Generalization(cli::generalization::Args),
     /// Hyperparameter grid search over N, n_u, n_y, activation, algorithm.
     Search(cli::search::SearchArgs),
 }
@@ -34,6 +40,9 @@ fn main() -> anyhow::Result<()> {
         Command::Reference(args) => cli::reference::run(args),
         Command::Train(args) => cli::train::run(args),
         Command::Maneuvers(args) => cli::maneuvers::run(args),
+        Command::Generalization(args) => cli::generalization::run(args),
         Command::Search(args) => cli::search::run(args),
+        Command::Excitation(args) => cli::excitation::run(args),
+        Command::Coverage(args) => cli::coverage::run(args),
     }
 }

@@ -1,5 +1,8 @@
 //! One module per `wishbone` subcommand.
 
+pub mod coverage;
+pub mod excitation;
+pub mod generalization;
 pub mod maneuvers;
 pub mod reference;
 pub mod search;
@@ -18,7 +21,8 @@ pub struct DataArgs {
     /// Directory with `<name>.csv` and `<name>.targets.csv`.
     #[arg(long, default_value = "target/data")]
     pub data: PathBuf,
-    /// Output vector: `a_wc`, `F_lcas`, `v_wc` (its `_x`, `_y`, `_z` columns).
+    /// Output: a vector `a_wc`, `F_lcas`, `v_wc`, `r_wc` (its `_x`, `_y`, `_z`
+    /// columns) or a scalar target such as `q_lca`.
     #[arg(long)]
     pub output: String,
     /// Maneuver names to train on, comma separated.

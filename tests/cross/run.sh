@@ -12,20 +12,13 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/../.."
 
-# One maneuver, 1 ms steps: enough to cover both models' dynamics (and an
-# FMU-state replay in the middle) while wine and qemu stay within seconds.
-# A second of the training maneuver from t = 50 s (cornering, braking,
-# steering), re-timed to start at 0: every maneuver starts at zero load,
-# below the NARX training envelope, where the FMU answers fmi2Warning,
-# which a strict master must not take.
-SOURCE=target/data/racetrack.csv
-FROM=50
+# One maneuver, 2000 steps of 1 ms on the master's floating-point grid
+# (whose last step is OMSimulator's remainder of about 1e-13 s): the load
+# ramp and the steering step at 1 s, and an FMU-state replay at 1 s,
+# while wine and qemu stay within seconds.
+MANEUVER=target/data/step_steer_1.csv
 H=1e-3
-# 1000 steps on the grid t += 1e-3. Past 1.007 s that grid falls short of
-# every whole millisecond by round-off, so the master's last step to the
-# stop time would be a remainder of about 1e-13 s, which the FMUs refuse
-# until they accept any positive step; then this can become 2.0.
-STOP=1.0
+STOP=2.0
 RTOL=1e-9
 
 work=target/cross
@@ -48,10 +41,6 @@ fi
 # The test-only ProcessPrng stand-in goes where Windows keeps the real DLL,
 # in this prefix only; it is never part of an FMU.
 cp "$work/bin/win64/bcryptprimitives.dll" "$WINEPREFIX/drive_c/windows/system32/"
-
-MANEUVER="$work/out/racetrack_from_${FROM}s.csv"
-awk -F, -v OFS=, -v from="$FROM" 'NR == 1 { print; next }
-    $1 >= from && $1 <= from + 2 { $1 = sprintf("%.3f", $1 - from); print }' "$SOURCE" > "$MANEUVER"
 
 sysroot=/usr/aarch64-linux-gnu
 status=0
