@@ -3,7 +3,7 @@
   fmiVersion="2.0"
   modelName="WishboneNarx"
   guid="{4b059de6-9f8a-44e7-a26c-ebf3694e391e}"
-  description="Closed-loop NARX surrogate of the front-left double-wishbone suspension (chassis fixed), with the outputs of WishbonePhysics: one network each for the wheel-centre acceleration a_wc, the strut force on the lower control arm F_lcas, the wheel-centre velocity v_wc and the LCA angle q_lca, trained with Bayesian-regularised Levenberg-Marquardt on the physics model (WishbonePhysics); r_wc, l_sd, toe and camber from q_lca and the rack travel through the exact kinematics. Sampled at 1 ms; delay states start at the network equilibrium for the initial inputs. Weights from resources/a_wc.json, resources/F_lcas.json, resources/v_wc.json and resources/q_lca.json, geometry from resources/suspension.json."
+  description="Closed-loop NARX surrogate of the front-left double-wishbone suspension (chassis fixed), with the outputs of WishbonePhysics: one network for the wheel-centre acceleration a_wc and one for the LCA angle q_lca, trained with Bayesian-regularised Levenberg-Marquardt on the physics model (WishbonePhysics); r_wc, l_sd, toe and camber from q_lca and the rack travel through the exact kinematics, v_wc from its rate, the strut force on the lower control arm F_lcas from the spring/damper/stop law. Sampled at 1 ms; delay states start at the network equilibrium for the initial inputs. Weights from resources/a_wc.json and resources/q_lca.json, geometry from resources/suspension.json."
   generationTool="Wishbone 0.1.0"
   variableNamingConvention="flat"
   numberOfEventIndicators="0">
@@ -99,27 +99,27 @@
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- 11 -->
-    <ScalarVariable name="F_lcas_x" valueReference="10" causality="output" variability="discrete" initial="calculated" description="Force of the spring/damper on the lower control arm, chassis frame x (NARX F_lcas network)">
+    <ScalarVariable name="F_lcas_x" valueReference="10" causality="output" variability="discrete" initial="calculated" description="Force of the spring/damper on the lower control arm, chassis frame x (strut law on the q_lca network&apos;s strut motion)">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- 12 -->
-    <ScalarVariable name="F_lcas_y" valueReference="11" causality="output" variability="discrete" initial="calculated" description="Force of the spring/damper on the lower control arm, chassis frame y (NARX F_lcas network)">
+    <ScalarVariable name="F_lcas_y" valueReference="11" causality="output" variability="discrete" initial="calculated" description="Force of the spring/damper on the lower control arm, chassis frame y (strut law on the q_lca network&apos;s strut motion)">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- 13 -->
-    <ScalarVariable name="F_lcas_z" valueReference="12" causality="output" variability="discrete" initial="calculated" description="Force of the spring/damper on the lower control arm, chassis frame z (NARX F_lcas network)">
+    <ScalarVariable name="F_lcas_z" valueReference="12" causality="output" variability="discrete" initial="calculated" description="Force of the spring/damper on the lower control arm, chassis frame z (strut law on the q_lca network&apos;s strut motion)">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- 14 -->
-    <ScalarVariable name="v_wc_x" valueReference="13" causality="output" variability="discrete" initial="calculated" description="Velocity of the wheel centre, chassis frame x (NARX v_wc network)">
+    <ScalarVariable name="v_wc_x" valueReference="13" causality="output" variability="discrete" initial="calculated" description="Velocity of the wheel centre, chassis frame x (q_lca network&apos;s rate through the exact kinematics)">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 15 -->
-    <ScalarVariable name="v_wc_y" valueReference="14" causality="output" variability="discrete" initial="calculated" description="Velocity of the wheel centre, chassis frame y (NARX v_wc network)">
+    <ScalarVariable name="v_wc_y" valueReference="14" causality="output" variability="discrete" initial="calculated" description="Velocity of the wheel centre, chassis frame y (q_lca network&apos;s rate through the exact kinematics)">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 16 -->
-    <ScalarVariable name="v_wc_z" valueReference="15" causality="output" variability="discrete" initial="calculated" description="Velocity of the wheel centre, chassis frame z (NARX v_wc network)">
+    <ScalarVariable name="v_wc_z" valueReference="15" causality="output" variability="discrete" initial="calculated" description="Velocity of the wheel centre, chassis frame z (q_lca network&apos;s rate through the exact kinematics)">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 17 -->

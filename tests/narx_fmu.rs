@@ -61,7 +61,7 @@ fn started() -> NarxFmu {
 }
 
 fn outputs(fmu: &NarxFmu) -> Vec<f64> {
-    (7..16).map(|vr| fmu.get_real(vr).unwrap()).collect()
+    (7..23).map(|vr| fmu.get_real(vr).unwrap()).collect()
 }
 
 /// A varying load inside the training envelope.
@@ -95,34 +95,27 @@ fn held_static_load_is_an_equilibrium_from_t0() {
     for (a, b) in y0.iter().zip(&y) {
         assert!((a - b).abs() < 1e-9 * (1.0 + a.abs()), "{a} drifted to {b}");
     }
-    // The static strut force of PHYSICS.md (864.3 N) within 3 %: the racetrack
-    // never holds the design load still, so this fixed point is extrapolated
-    // (2.2 % with the shipped weights). At rest a_wc and v_wc are zero by
-    // construction, to rounding: the tracker sums the weights over the
-    // delays, the network adds tap by tap (2e-12 m/s2 seen).
+    // The static strut force of PHYSICS.md T3 (864.3 +- 5 N): the strut law
+    // on the q_lca network's angle (a network of its own for F_lcas gave
+    // 848.7 N, 1.8 % off). At rest a_wc and v_wc are zero by construction,
+    // to rounding: the tracker sums the weights over the delays, the
+    // network adds tap by tap (2e-12 m/s2 seen); v_wc is the angle's rate.
     assert!(
-        y[..3].iter().chain(&y[6..]).all(|a| a.abs() < 1e-10),
+        y[..3].iter().chain(&y[6..9]).all(|a| a.abs() < 1e-10),
         "at rest: a_wc = v_wc = 0: {y:?}"
     );
     let f = (y[3] * y[3] + y[4] * y[4] + y[5] * y[5]).sqrt();
-    assert!(
-        (f - 864.3).abs() < 0.03 * 864.3,
-        "|F_lcas| = {f} N at static load"
-    );
+    assert!((f - 864.3).abs() < 5.0, "|F_lcas| = {f} N at static load");
 }
 
 #[test]
 fn outputs_equal_the_library_closed_loop_and_rates_less_their_rest() {
     let steps = 3000;
-    // (resource, first output index, zero at rest): a_wc, F_lcas, v_wc.
-    let nets = [
-        ("a_wc.json", 0, true),
-        ("F_lcas.json", 3, false),
-        ("v_wc.json", 6, true),
-    ];
+    // (resource, first output index, outputs, zero at rest): a_wc, q_lca.
+    let nets = [("a_wc.json", 0, 3, true), ("q_lca.json", 12, 1, false)];
     let want: Vec<Vec<f64>> = nets
         .iter()
-        .map(|&(file, _, zero_at_rest)| {
+        .map(|&(file, _, _, zero_at_rest)| {
             let model = load_model(&weights(file)).unwrap();
             let u: Vec<f64> = (0..steps)
                 .flat_map(|k| {
@@ -160,8 +153,8 @@ fn outputs_equal_the_library_closed_loop_and_rates_less_their_rest() {
         set_inputs(&mut fmu, &load(k));
         fmu.step(NarxFmu::SAMPLE_TIME).unwrap();
         let y = outputs(&fmu);
-        for (&(file, o, zero_at_rest), want) in nets.iter().zip(&want) {
-            let (got, want) = (&y[o..o + 3], &want[3 * k..3 * k + 3]);
+        for (&(file, o, n, zero_at_rest), want) in nets.iter().zip(&want) {
+            let (got, want) = (&y[o..o + n], &want[n * k..n * k + n]);
             if zero_at_rest {
                 // One Newton step per sample follows the fixed point with a
                 // second-order error: 1.2e-6 m/s2 at most for a_wc here.
@@ -248,28 +241,28 @@ fn refused(files: &[(&str, String)], tag: &str) -> String {
 #[test]
 fn missing_corrupt_or_mismatched_weights_are_refused_by_file_and_fault() {
     let a = std::fs::read_to_string(weights("a_wc.json")).unwrap();
-    let f = std::fs::read_to_string(weights("F_lcas.json")).unwrap();
+    let q = std::fs::read_to_string(weights("q_lca.json")).unwrap();
 
     let m = refused(&[("a_wc.json", a.clone())], "missing");
-    assert!(m.contains("F_lcas.json"), "{m}");
+    assert!(m.contains("q_lca.json"), "{m}");
 
     let m = refused(
         &[
             ("a_wc.json", a[..a.len() / 2].to_string()),
-            ("F_lcas.json", f.clone()),
+            ("q_lca.json", q.clone()),
         ],
         "truncated",
     );
     assert!(m.contains("a_wc.json"), "{m}");
 
     let m = refused(
-        &[("a_wc.json", f.clone()), ("F_lcas.json", f.clone())],
+        &[("a_wc.json", q.clone()), ("q_lca.json", q.clone())],
         "swapped",
     );
-    assert!(m.contains("a_wc.json") && m.contains("F_lcas_x"), "{m}");
+    assert!(m.contains("a_wc.json") && m.contains("q_lca"), "{m}");
 
     let nan = a.replacen("\"b2\": [", "\"b2\": [NaN, ", 1);
-    let m = refused(&[("a_wc.json", nan), ("F_lcas.json", f.clone())], "nan");
+    let m = refused(&[("a_wc.json", nan), ("q_lca.json", q.clone())], "nan");
     assert!(m.contains("a_wc.json"), "{m}");
 }
 
@@ -289,14 +282,14 @@ fn unconnected_from_its_start_values_it_is_a_car_at_rest_inside_the_envelope() {
         let y = fmu.get_real(vr(name)).unwrap();
         assert!(y.abs() < 1e-9, "{name} at rest: {y}");
     }
-    // The strut carries the design spring force (864.3 N, PHYSICS.md T3),
-    // up to the F_lcas network's steady-state error there (848.7 N).
+    // The strut carries the design spring force (864.3 +- 5 N, PHYSICS.md
+    // T3): the strut law on the q_lca network's angle.
     let f: f64 = ["F_lcas_x", "F_lcas_y", "F_lcas_z"]
         .iter()
         .map(|n| fmu.get_real(vr(n)).unwrap().powi(2))
         .sum::<f64>()
         .sqrt();
-    assert!((f - 864.3).abs() < 20.0, "{f}");
+    assert!((f - 864.3).abs() < 5.0, "{f}");
     fmu.set_real(vr("F_wc_z"), 1000.0).unwrap();
     fmu.reset();
     assert_eq!(fmu.get_real(vr("F_wc_z")).unwrap(), STATIC_F_WC_Z, "reset");
@@ -354,6 +347,6 @@ fn positions_and_angles_are_the_q_lca_network_through_the_exact_kinematics() {
     .iter()
     .enumerate()
     {
-        assert_eq!(fmu.get_real(vr(name)).unwrap(), want[i], "{name}");
+        assert_eq!(fmu.get_real(vr(name)).unwrap(), want.pose[i], "{name}");
     }
 }

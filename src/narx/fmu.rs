@@ -2,16 +2,18 @@
 //! (the generic FMI layer in `fmi/` wraps it into Co-Simulation and Model
 //! Exchange as a sampled system).
 //!
-//! Four networks run side by side, one per output as in the thesis:
-//! `a_wc.json` (wheel-centre acceleration), `F_lcas.json` (strut force on
-//! the LCA), `v_wc.json` (wheel-centre velocity) and `q_lca.json` (the LCA
-//! angle, the generalized coordinate), all loaded from `resources/` and
-//! validated at instantiation. Each weights file names the inputs it uses,
-//! so a network trained with `s_rack` as a seventh input runs in the same
-//! FMU. The positions and angles WishbonePhysics reports (r_wc, l_sd, toe,
-//! camber) follow from q_lca and the rack travel through the exact
-//! kinematics of `resources/suspension.json` (`narx::pose`), so the two
-//! FMUs have the same outputs and one replaces the other with no rewiring.
+//! Two networks run side by side: `a_wc.json` (the wheel-centre
+//! acceleration) and `q_lca.json` (the LCA angle, the generalized
+//! coordinate), both loaded from `resources/` and validated at
+//! instantiation. Each weights file names the inputs it uses. Every other
+//! output WishbonePhysics reports follows from q_lca through the exact
+//! kinematics and strut law of `resources/suspension.json` (`narx::pose`):
+//! r_wc, l_sd, toe and camber from the angle and the rack travel, v_wc from
+//! its rate, F_lcas from the spring/damper/stop law on the strut's length
+//! and rate. So the two FMUs have the same outputs and one replaces the
+//! other with no rewiring; and the outputs that come through the kinematics
+//! generalize where networks of their own did not (weights/REPORT.md: the
+//! F_lcas and v_wc networks, kept there for the comparison).
 //!
 //! One [`Model::step`] is one sample: the inputs set before `fmi2DoStep` are
 //! the network's u(k), and the outputs after it are y(k), the physics
@@ -50,7 +52,7 @@ use crate::interface::{HUB_INPUTS, HUB_INPUT_NAMES, HUB_INPUT_STARTS, SHARED_UNI
 use crate::physics::Suspension;
 
 /// The networks, in the order of [`NarxFmu::nets`].
-const NETWORKS: [Network; 4] = [
+const NETWORKS: [Network; 2] = [
     Network {
         file: "a_wc.json",
         // The 7-input network (hub loads + s_rack): it sees the steering that
@@ -59,20 +61,6 @@ const NETWORKS: [Network; 4] = [
         source: "weights/a_wc_s_rack.json",
         outputs: &["a_wc_x", "a_wc_y", "a_wc_z"],
         vr0: VR_A_WC,
-        zero_at_rest: true,
-    },
-    Network {
-        file: "F_lcas.json",
-        source: "weights/F_lcas.json",
-        outputs: &["F_lcas_x", "F_lcas_y", "F_lcas_z"],
-        vr0: VR_F_LCAS,
-        zero_at_rest: false,
-    },
-    Network {
-        file: "v_wc.json",
-        source: "weights/v_wc.json",
-        outputs: &["v_wc_x", "v_wc_y", "v_wc_z"],
-        vr0: VR_V_WC,
         zero_at_rest: true,
     },
     Network {
@@ -131,12 +119,12 @@ const VARIABLES: [Variable; 24] = concat(
         discrete("a_wc_x", VR_A_WC, "m/s2", "Acceleration of the wheel centre, chassis frame x (NARX a_wc network)"),
         discrete("a_wc_y", VR_A_WC + 1, "m/s2", "Acceleration of the wheel centre, chassis frame y (NARX a_wc network)"),
         discrete("a_wc_z", VR_A_WC + 2, "m/s2", "Acceleration of the wheel centre, chassis frame z (NARX a_wc network)"),
-        discrete("F_lcas_x", VR_F_LCAS, "N", "Force of the spring/damper on the lower control arm, chassis frame x (NARX F_lcas network)"),
-        discrete("F_lcas_y", VR_F_LCAS + 1, "N", "Force of the spring/damper on the lower control arm, chassis frame y (NARX F_lcas network)"),
-        discrete("F_lcas_z", VR_F_LCAS + 2, "N", "Force of the spring/damper on the lower control arm, chassis frame z (NARX F_lcas network)"),
-        discrete("v_wc_x", VR_V_WC, "m/s", "Velocity of the wheel centre, chassis frame x (NARX v_wc network)"),
-        discrete("v_wc_y", VR_V_WC + 1, "m/s", "Velocity of the wheel centre, chassis frame y (NARX v_wc network)"),
-        discrete("v_wc_z", VR_V_WC + 2, "m/s", "Velocity of the wheel centre, chassis frame z (NARX v_wc network)"),
+        discrete("F_lcas_x", VR_F_LCAS, "N", "Force of the spring/damper on the lower control arm, chassis frame x (strut law on the q_lca network's strut motion)"),
+        discrete("F_lcas_y", VR_F_LCAS + 1, "N", "Force of the spring/damper on the lower control arm, chassis frame y (strut law on the q_lca network's strut motion)"),
+        discrete("F_lcas_z", VR_F_LCAS + 2, "N", "Force of the spring/damper on the lower control arm, chassis frame z (strut law on the q_lca network's strut motion)"),
+        discrete("v_wc_x", VR_V_WC, "m/s", "Velocity of the wheel centre, chassis frame x (q_lca network's rate through the exact kinematics)"),
+        discrete("v_wc_y", VR_V_WC + 1, "m/s", "Velocity of the wheel centre, chassis frame y (q_lca network's rate through the exact kinematics)"),
+        discrete("v_wc_z", VR_V_WC + 2, "m/s", "Velocity of the wheel centre, chassis frame z (q_lca network's rate through the exact kinematics)"),
         discrete("r_wc_x", VR_R_WC, "m", "Wheel-centre position, chassis frame x (design 0; q_lca network through the exact kinematics)"),
         discrete("r_wc_y", VR_R_WC + 1, "m", "Wheel-centre position, chassis frame y (design 0.6061; q_lca network through the exact kinematics)"),
         discrete("r_wc_z", VR_R_WC + 2, "m", "Wheel-centre position, chassis frame z (design 0.1999; q_lca network through the exact kinematics)"),
@@ -234,7 +222,7 @@ impl Net {
 /// The NARX FMU instance.
 #[derive(Debug, Clone)]
 pub struct NarxFmu {
-    nets: [Net; 4],
+    nets: [Net; 2],
     /// The rack actuator and the kinematics that turn q_lca into r_wc,
     /// l_sd, toe and camber.
     pose: PoseMap,
@@ -265,8 +253,6 @@ impl NarxFmu {
         let nets = [
             Net::load(resources, &NETWORKS[0])?,
             Net::load(resources, &NETWORKS[1])?,
-            Net::load(resources, &NETWORKS[2])?,
-            Net::load(resources, &NETWORKS[3])?,
         ];
         let susp = Suspension::from_file(&resources.join(SUSPENSION_FILE))
             .map_err(|e| ModelError::Resource(e.to_string()))?;
@@ -283,17 +269,21 @@ impl NarxFmu {
         })
     }
 
-    /// r_wc, l_sd, toe and camber from the q_lca network's output and the
-    /// rack travel.
+    /// F_lcas, v_wc, r_wc, l_sd, toe and camber from the q_lca network's
+    /// output, its rate and the rack state; the angle then joins the
+    /// history for the next sample's rate.
     fn update_pose(&mut self) -> Result<(), ModelError> {
-        let q_slot = (VR_Q_LCA - VR_A_WC) as usize;
-        let pose = self
+        let slot = |vr: u32| (vr - VR_A_WC) as usize;
+        let q = self.outputs[slot(VR_Q_LCA)];
+        let y = self
             .pose
-            .outputs(self.outputs[q_slot])
-            .map_err(|e| ModelError::Step(format!("pose from q_lca: {}", e.0)))?;
-        let r0 = (VR_R_WC - VR_A_WC) as usize;
-        self.outputs[r0..r0 + 3].copy_from_slice(&pose[..3]);
-        self.outputs[q_slot..q_slot + 4].copy_from_slice(&pose[3..]);
+            .outputs(q)
+            .map_err(|e| ModelError::Step(format!("pose from q_lca = {q} rad: {}", e.0)))?;
+        self.outputs[slot(VR_F_LCAS)..slot(VR_F_LCAS) + 3].copy_from_slice(&y.f_lcas);
+        self.outputs[slot(VR_V_WC)..slot(VR_V_WC) + 3].copy_from_slice(&y.v_wc);
+        self.outputs[slot(VR_R_WC)..slot(VR_R_WC) + 3].copy_from_slice(&y.pose[..3]);
+        self.outputs[slot(VR_Q_LCA)..slot(VR_Q_LCA) + 4].copy_from_slice(&y.pose[3..]);
+        self.pose.advance(y.pose[3]);
         Ok(())
     }
 
@@ -325,13 +315,13 @@ impl Model for NarxFmu {
     const GUID: &'static str = "{4b059de6-9f8a-44e7-a26c-ebf3694e391e}";
     const DESCRIPTION: &'static str =
         "Closed-loop NARX surrogate of the front-left double-wishbone \
-        suspension (chassis fixed), with the outputs of WishbonePhysics: one network each for the \
-        wheel-centre acceleration a_wc, the strut force on the lower control arm F_lcas, the \
-        wheel-centre velocity v_wc and the LCA angle q_lca, trained with Bayesian-regularised \
-        Levenberg-Marquardt on the physics model (WishbonePhysics); r_wc, l_sd, toe and camber from \
-        q_lca and the rack travel through the exact kinematics. Sampled at 1 ms; delay states \
-        start at the network equilibrium for the initial inputs. Weights from resources/a_wc.json, \
-        resources/F_lcas.json, resources/v_wc.json and resources/q_lca.json, geometry from \
+        suspension (chassis fixed), with the outputs of WishbonePhysics: one network for the \
+        wheel-centre acceleration a_wc and one for the LCA angle q_lca, trained with \
+        Bayesian-regularised Levenberg-Marquardt on the physics model (WishbonePhysics); r_wc, \
+        l_sd, toe and camber from q_lca and the rack travel through the exact kinematics, v_wc from \
+        its rate, the strut force on the lower control arm F_lcas from the spring/damper/stop law. \
+        Sampled at 1 ms; delay states start at the network equilibrium for the initial inputs. \
+        Weights from resources/a_wc.json and resources/q_lca.json, geometry from \
         resources/suspension.json.";
     const KIND: Kind = Kind::Sampled;
     const VARIABLES: &'static [Variable] = &VARIABLES;
@@ -346,14 +336,6 @@ impl Model for NarxFmu {
             source: NETWORKS[1].source,
         },
         Resource {
-            name: NETWORKS[2].file,
-            source: NETWORKS[2].source,
-        },
-        Resource {
-            name: NETWORKS[3].file,
-            source: NETWORKS[3].source,
-        },
-        Resource {
             name: SUSPENSION_FILE,
             source: "src/physics/suspension.json",
         },
@@ -362,7 +344,8 @@ impl Model for NarxFmu {
             source: "weights/envelope.json",
         },
     ];
-    /// 3: four networks, each with its tracked fixed point, and the rack.
+    /// 3: the a_wc and q_lca networks, each with its tracked fixed point,
+    /// the rack and the last two LCA angles.
     const STATE_VERSION: u32 = 3;
 
     fn instantiate(resources: &Path) -> Result<Self, ModelError> {
@@ -419,7 +402,10 @@ impl Model for NarxFmu {
                 net.closed_loop.last_output(out);
             }
         }
-        self.pose.reset(inputs[N_INPUTS - 1]);
+        self.pose.reset(
+            self.outputs[(VR_Q_LCA - VR_A_WC) as usize],
+            inputs[N_INPUTS - 1],
+        );
         self.update_pose()?;
         self.update_envelope();
         Ok(())
@@ -462,9 +448,7 @@ impl Model for NarxFmu {
         self.inputs.iter().for_each(|&x| put(x));
         self.outputs.iter().for_each(|&x| put(x));
         put(if self.in_envelope { 1.0 } else { 0.0 });
-        let (s, s_dot) = self.pose.rack();
-        put(s);
-        put(s_dot);
+        self.pose.state().iter().for_each(|&x| put(x));
         for net in &self.nets {
             let state = net.closed_loop.state();
             put(state.len() as f64);
@@ -494,7 +478,7 @@ impl Model for NarxFmu {
         let inputs: [f64; N_INPUTS] = take(N_INPUTS)?.try_into().expect("length checked");
         let outputs: [f64; N_OUTPUTS] = take(N_OUTPUTS)?.try_into().expect("length checked");
         let in_envelope = take(1)?[0] != 0.0;
-        let rack: [f64; 2] = take(2)?.try_into().expect("length checked");
+        let pose: [f64; 4] = take(4)?.try_into().expect("length checked");
         let mut next = self.nets.clone();
         for net in &mut next {
             let len = take(1)?[0];
@@ -516,12 +500,12 @@ impl Model for NarxFmu {
         if inputs
             .iter()
             .chain(&outputs)
-            .chain(&rack)
+            .chain(&pose)
             .any(|v| !v.is_finite())
         {
             return Err(bad("non-finite value"));
         }
-        self.pose.set_rack(rack[0], rack[1]);
+        self.pose.set_state(pose);
         self.inputs = inputs;
         self.outputs = outputs;
         self.in_envelope = in_envelope;

@@ -1,11 +1,16 @@
-//! The surrogate's positions and angles from the generalized coordinate, as
-//! the thesis' outlook (chapter 6) proposes: a network learns the LCA angle
-//! `q_lca`, and the physics' own closed-form kinematics map it, with the
-//! rack travel, to the wheel-centre position `r_wc`, the strut length
-//! `l_sd`, toe and camber. The kinematics are exact and cheap, so the
-//! network only has to get one smooth scalar right, and every output keeps
-//! the mechanism's constraints (a direct r_wc network does not: thesis
-//! nMAE 0.0816).
+//! The surrogate's outputs from the generalized coordinate, as the thesis'
+//! outlook (chapter 6) proposes: a network learns the LCA angle `q_lca`,
+//! and the physics' own closed-form kinematics map it, with the rack
+//! travel, to the wheel-centre position `r_wc`, the strut length `l_sd`,
+//! toe and camber; its rate (BDF2 over the last three samples) through the
+//! same kinematics gives the wheel-centre velocity `v_wc` and the strut's
+//! rate, and the physics' own spring/damper/stop law the strut force
+//! `F_lcas`. The kinematics and the law are exact and cheap, so the network
+//! only has to get one smooth scalar right, and every output keeps the
+//! mechanism's constraints and its statics: on the generalization suite
+//! F_lcas nMAE 0.0008 on the brake in a turn against 0.0447 from a network
+//! of its own, v_wc at most 0.0018 against 0.040 (`weights/REPORT.md`; a
+//! direct r_wc network: thesis nMAE 0.0816).
 //!
 //! The rack travel itself needs no network: the rack actuator is a linear
 //! 30 Hz lag of `s_rack`, independent of the suspension, so it is
@@ -14,19 +19,31 @@
 
 use std::sync::Arc;
 
-use crate::physics::dynamics::rack_acceleration;
+use crate::physics::dynamics::{rack_acceleration, strut_force, SpringDamper};
 use crate::physics::integrator::{rk4, STEP};
 use crate::physics::Suspension;
 
-/// The pose outputs in value-reference order: r_wc (x, y, z), q_lca, l_sd,
-/// toe, camber.
-pub type PoseOutputs = [f64; 7];
+/// The outputs of the generalized coordinate, chassis frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PoseOutputs {
+    /// [N] force of spring, damper and stops on the LCA.
+    pub f_lcas: [f64; 3],
+    /// [m/s] wheel-centre velocity.
+    pub v_wc: [f64; 3],
+    /// In value-reference order: r_wc (x, y, z) [m], q_lca [rad], l_sd [m],
+    /// toe and camber [rad].
+    pub pose: [f64; 7],
+}
 
 /// The rack actuator's state and the kinematics that map `q_lca` to the
 /// pose outputs.
 #[derive(Debug, Clone)]
 pub struct PoseMap {
     susp: Arc<Suspension>,
+    /// The strut's spring, damper and free length (the suspension file's).
+    sd: SpringDamper,
+    /// [rad] q_lca at the last two samples, k-1 and k-2, for its rate.
+    q_past: [f64; 2],
     /// [rad] range of `q_lca` in which the loops close at zero rack travel
     /// (the network's output is held inside it).
     q_range: (f64, f64),
@@ -51,16 +68,26 @@ impl PoseMap {
         };
         PoseMap {
             q_range: (edge(-1e-3), edge(1e-3)),
+            sd: SpringDamper::of(&susp),
+            q_past: [0.0; 2],
             susp: Arc::new(susp),
             s: 0.0,
             s_dot: 0.0,
         }
     }
 
-    /// At rest with the rack at `s_rack` (as WishbonePhysics initializes).
-    pub fn reset(&mut self, s_rack: f64) {
+    /// At rest at LCA angle `q` with the rack at `s_rack` (as
+    /// WishbonePhysics initializes).
+    pub fn reset(&mut self, q: f64, s_rack: f64) {
+        self.q_past = [q; 2];
         self.s = s_rack;
         self.s_dot = 0.0;
+    }
+
+    /// Take `q` as the current sample's angle: the history for the next
+    /// sample's rate.
+    pub fn advance(&mut self, q: f64) {
+        self.q_past = [q, self.q_past[0]];
     }
 
     /// One 1 ms step of the rack actuator with `s_rack` held.
@@ -74,14 +101,14 @@ impl PoseMap {
         self.s_dot = s_dot;
     }
 
-    /// [m] rack travel.
-    pub fn rack(&self) -> (f64, f64) {
-        (self.s, self.s_dot)
+    /// The state between samples: rack travel and rate, q_lca at k-1 and
+    /// k-2 (for FMU states).
+    pub fn state(&self) -> [f64; 4] {
+        [self.s, self.s_dot, self.q_past[0], self.q_past[1]]
     }
 
-    pub fn set_rack(&mut self, s: f64, s_dot: f64) {
-        self.s = s;
-        self.s_dot = s_dot;
+    pub fn set_state(&mut self, x: [f64; 4]) {
+        (self.s, self.s_dot, self.q_past) = (x[0], x[1], [x[2], x[3]]);
     }
 
     /// Whether `q` lies in the range where the loops close.
@@ -89,22 +116,33 @@ impl PoseMap {
         (self.q_range.0..=self.q_range.1).contains(&q)
     }
 
-    /// The pose outputs at LCA angle `q` (held inside the mechanism's range)
-    /// and the current rack travel.
+    /// The outputs at LCA angle `q` (held inside the mechanism's range)
+    /// and the current rack state; the LCA rate is the second-order
+    /// backward difference over `q` and the last two samples (first order
+    /// would lag half a sample: 0.0029 instead of 0.0006 F_lcas nMAE on the
+    /// road profile).
     pub fn outputs(&self, q: f64) -> Result<PoseOutputs, PoseError> {
         let q = q.clamp(self.q_range.0, self.q_range.1);
+        let [q1, q2] = self.q_past;
+        let q_dot = (3.0 * q - 4.0 * q1 + q2) / (2.0 * STEP);
         let g = &self.susp.geometry;
         let pose = g.pose(q, self.s).map_err(|e| PoseError(e.to_string()))?;
-        let r = pose.wheel_centre;
-        Ok([
-            r.x,
-            r.y,
-            r.z,
-            q,
-            pose.strut_length,
-            g.toe(&pose),
-            g.camber(&pose),
-        ])
+        let vel = g.velocities(&pose, q_dot, self.s_dot);
+        let strut = strut_force(&self.susp, &self.sd, &pose, &vel);
+        let (r, v, f) = (pose.wheel_centre, vel.wheel_centre, strut.on_lca);
+        Ok(PoseOutputs {
+            f_lcas: [f.x, f.y, f.z],
+            v_wc: [v.x, v.y, v.z],
+            pose: [
+                r.x,
+                r.y,
+                r.z,
+                q,
+                pose.strut_length,
+                g.toe(&pose),
+                g.camber(&pose),
+            ],
+        })
     }
 }
 
@@ -123,7 +161,7 @@ mod tests {
         let vr = |n: &str| OUTPUT_NAMES.iter().position(|&m| m == n).unwrap() as u32 + 7;
         physics.set_real(2, 900.0).unwrap();
         physics.initialize().unwrap();
-        map.reset(0.0);
+        map.reset(physics.get_real(vr("q_lca")).unwrap(), 0.0);
         for k in 0..400 {
             let s_rack = 0.01 * (k as f64 * 0.02).sin();
             physics.set_real(6, s_rack).unwrap();
@@ -132,15 +170,39 @@ mod tests {
                 .unwrap();
             physics.step(STEP).unwrap();
             map.step_rack(s_rack);
-            assert_eq!(map.rack().0, physics.get_real(28).unwrap(), "rack at {k}");
-            let y = map.outputs(physics.get_real(vr("q_lca")).unwrap()).unwrap();
+            assert_eq!(map.state()[0], physics.get_real(28).unwrap(), "rack at {k}");
+            let q = physics.get_real(vr("q_lca")).unwrap();
+            let y = map.outputs(q).unwrap();
+            map.advance(q);
             for (i, name) in [
                 "r_wc_x", "r_wc_y", "r_wc_z", "q_lca", "l_sd", "toe", "camber",
             ]
             .iter()
             .enumerate()
             {
-                assert_eq!(y[i], physics.get_real(vr(name)).unwrap(), "{name} at {k}");
+                assert_eq!(
+                    y.pose[i],
+                    physics.get_real(vr(name)).unwrap(),
+                    "{name} at {k}"
+                );
+            }
+            // The rate is a difference quotient of the exact angle: v_wc and
+            // the damper's share of F_lcas agree to its O(h^2) error.
+            if k > 2 {
+                for (i, c) in ["x", "y", "z"].iter().enumerate() {
+                    let v = physics.get_real(vr(&format!("v_wc_{c}"))).unwrap();
+                    assert!(
+                        (y.v_wc[i] - v).abs() < 2e-3,
+                        "v_wc_{c} at {k}: {} vs {v}",
+                        y.v_wc[i]
+                    );
+                    let f = physics.get_real(vr(&format!("F_lcas_{c}"))).unwrap();
+                    assert!(
+                        (y.f_lcas[i] - f).abs() < 5.0,
+                        "F_lcas_{c} at {k}: {} vs {f}",
+                        y.f_lcas[i]
+                    );
+                }
             }
         }
     }

@@ -17,15 +17,18 @@ FMU_DIR = ROOT / "target" / "fmu"
 REPORT = ROOT / "target" / "report"
 
 #: Overall nMAE from t = 0 that every test maneuver must stay under, with
-#: margin over the shipped weights' worst maneuver (a_wc 0.0192 on dlc_100,
-#: F_lcas 0.0032 on step_steer_1, v_wc 0.0160 on step_steer_1; the issue's
-#: targets are 0.02 and 0.01 for a_wc and F_lcas, the thesis' v_wc 0.26 to
-#: 0.89).
-LIMITS = {"a_wc": 0.025, "F_lcas": 0.005, "v_wc": 0.025,
-          # The q_lca network through the exact kinematics (measured worst
-          # r_wc 0.0006, q_lca 0.0008 from t = 0; the issue's r_wc target is
-          # 0.01).
+#: margin over the shipped model's worst maneuver: a_wc 0.0192 (dlc_100);
+#: through the q_lca network and the exact kinematics F_lcas 0.0008
+#: (step_steer_1), v_wc 0.0009 (acceleration_2), r_wc 0.0006, q_lca and
+#: l_sd 0.0008, toe 0.0011, camber 0.0006. The issue's targets: a_wc 0.02,
+#: F_lcas 0.005, v_wc 0.02, r_wc 0.01.
+LIMITS = {"a_wc": 0.025, "F_lcas": 0.003, "v_wc": 0.005,
           "r_wc": 0.005, "q_lca": 0.005, "l_sd": 0.005, "toe": 0.005, "camber": 0.005}
+
+#: Thesis Table 5-2 cells (from t = 1 s) the shipped model must beat: all of
+#: F_lcas and v_wc. a_wc still loses dlc_30, dlc_50 and acceleration_2
+#: (weights/REPORT.md), so its cells are reported, not asserted.
+BEATS_THESIS = ["F_lcas", "v_wc"]
 
 
 @pytest.fixture(scope="module")
@@ -54,3 +57,10 @@ def test_report_has_every_maneuver_and_plot(results):
     for name in compare.MANEUVERS:
         assert f"| {name} |" in table
         assert (REPORT / f"{name}.png").stat().st_size > 10_000
+
+
+@pytest.mark.parametrize("vector", BEATS_THESIS)
+def test_every_thesis_cell_is_beaten_in_its_own_metric(results, vector):
+    for name in compare.MANEUVERS:
+        ours = results[name]["from_1s"][vector]["nmae_overall"]
+        assert ours < compare.THESIS[name][vector], (name, vector, ours)

@@ -3,10 +3,11 @@ WishbonePhysics on the events of `wishbone generalization` (another car,
 tyre law, driver and roads than the training data), scored from t = 0 and
 t = 1 s into target/report/generalization/.
 
-The positions and angles (the q_lca network through the exact kinematics)
-are held to thresholds they meet with margin here too; the other figures
-are recorded (printed, and in the report): a_wc, F_lcas and v_wc miss the
-issue's targets on this suite (weights/REPORT.md). Also asserted: the suite
+Every output that comes through the q_lca network and the exact
+kinematics (F_lcas, v_wc, r_wc, q_lca, l_sd, toe, camber) is held to
+thresholds it meets with margin here too; a_wc, from its own network, is
+recorded (printed, and in the report): it misses the issue's 0.02 on this
+suite (weights/REPORT.md). Also asserted: the suite
 is complete, the physics reference finite on every event, and the envelope
 monitor flags the events of novel combinations and hardly a good sample."""
 
@@ -21,9 +22,11 @@ import compare
 SUITE = compare.SUITES["generalization"]
 
 #: nMAE from t = 0 and from t = 1 s that every event must stay under
-#: (measured worst: r_wc 0.0024 and q_lca 0.0024 on cleats_30; the issue's
-#: r_wc target is 0.01).
-LIMITS = {"r_wc": 0.005, "q_lca": 0.005, "l_sd": 0.005, "toe": 0.005, "camber": 0.005}
+#: (measured worst: F_lcas 0.0025 on slalom_60, v_wc 0.0018 on iso_c_80,
+#: r_wc and q_lca 0.0024 on cleats_30; the issue's targets F_lcas 0.005,
+#: v_wc 0.02, r_wc 0.01).
+LIMITS = {"F_lcas": 0.004, "v_wc": 0.005, "r_wc": 0.005, "q_lca": 0.005, "l_sd": 0.005,
+          "toe": 0.005, "camber": 0.005}
 FMU_DIR = compare.ROOT / "target" / "fmu"
 
 
@@ -70,7 +73,7 @@ def test_physics_reference_is_finite_and_figures_are_recorded(results):
 
 
 @pytest.mark.parametrize("group", sorted(LIMITS))
-def test_positions_and_angles_generalize(results, group):
+def test_outputs_through_the_kinematics_generalize(results, group):
     for name in SUITE.maneuvers:
         for key in ("from_0s", "from_1s"):
             assert results[name][key][group]["nmae_overall"] <= LIMITS[group], (name, key, group)
@@ -79,8 +82,8 @@ def test_positions_and_angles_generalize(results, group):
 def test_the_envelope_monitor_flags_novel_combinations_and_few_good_samples(results):
     # The slalom combines loads the racetrack never does (measured: in the
     # envelope 62.6 % of the time). Over the suite the flag falls on large
-    # errors far more often than on good samples (measured 14.5 % against
-    # 2.5 %).
+    # errors far more often than on good samples (measured 16.9 % against
+    # 3.8 %).
     assert results["slalom_60"]["in_envelope_fraction"] < 0.8
     total = {k: sum(r["monitor"][k] for r in results.values())
              for k in ("large", "large_flagged", "good", "good_flagged")}
