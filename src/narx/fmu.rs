@@ -39,6 +39,7 @@
 //!   each excursion logs one advisory.
 
 use std::path::Path;
+use std::sync::Arc;
 
 use super::closed_loop::ClosedLoop;
 use super::novelty::InputCells;
@@ -226,8 +227,9 @@ pub struct NarxFmu {
     /// The rack actuator and the kinematics that turn q_lca into r_wc,
     /// l_sd, toe and camber.
     pose: PoseMap,
-    /// Which combinations of inputs the training data visited.
-    cells: InputCells,
+    /// Which combinations of inputs the training data visited (shared:
+    /// FMU states clone the instance, and the grid is 256 KiB).
+    cells: Arc<InputCells>,
     /// F_wc [N], M_wc [N m] in frame C, s_rack [m].
     inputs: [f64; N_INPUTS],
     /// a_wc [m/s2], F_lcas [N], v_wc [m/s], r_wc [m], q_lca [rad], l_sd
@@ -256,8 +258,9 @@ impl NarxFmu {
         ];
         let susp = Suspension::from_file(&resources.join(SUSPENSION_FILE))
             .map_err(|e| ModelError::Resource(e.to_string()))?;
-        let cells =
-            InputCells::load(&resources.join(ENVELOPE_FILE)).map_err(ModelError::Resource)?;
+        let cells = InputCells::load(&resources.join(ENVELOPE_FILE))
+            .map(Arc::new)
+            .map_err(ModelError::Resource)?;
         Ok(NarxFmu {
             nets,
             pose: PoseMap::new(susp),

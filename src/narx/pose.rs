@@ -58,16 +58,8 @@ pub struct PoseError(pub String);
 
 impl PoseMap {
     pub fn new(susp: Suspension) -> PoseMap {
-        let g = &susp.geometry;
-        let edge = |step: f64| {
-            let mut q = 0.0;
-            while (q + step).abs() <= 4.0 && g.pose(q + step, 0.0).is_ok() {
-                q += step;
-            }
-            q
-        };
         PoseMap {
-            q_range: (edge(-1e-3), edge(1e-3)),
+            q_range: susp.geometry.phi_range(0.0),
             sd: SpringDamper::of(&susp),
             q_past: [0.0; 2],
             susp: Arc::new(susp),

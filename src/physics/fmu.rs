@@ -231,21 +231,11 @@ struct MechanismRange {
 }
 
 impl MechanismRange {
-    /// Scan outward from design in small steps until the loop opens.
     fn of(susp: &Suspension) -> MechanismRange {
         let g = &susp.geometry;
-        let edge = |step: f64, limit: f64, closes: &dyn Fn(f64) -> bool| {
-            let mut x = 0.0;
-            while (x + step).abs() <= limit && closes(x + step) {
-                x += step;
-            }
-            x
-        };
-        let phi_closes = |phi: f64| g.pose(phi, 0.0).is_ok();
-        let s_closes = |s: f64| g.pose(0.0, s).is_ok();
         MechanismRange {
-            phi: (edge(-1e-3, 4.0, &phi_closes), edge(1e-3, 4.0, &phi_closes)),
-            s: (edge(-1e-4, 0.5, &s_closes), edge(1e-4, 0.5, &s_closes)),
+            phi: g.phi_range(0.0),
+            s: g.s_range(0.0),
         }
     }
 

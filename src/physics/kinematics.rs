@@ -645,6 +645,26 @@ impl Geometry {
         pose.rot_carrier * V3::new(0.0, self.side, 0.0)
     }
 
+    /// [rad] The range of LCA angles at rack travel `s` in which the loops
+    /// close, from design outward (to within 1e-9 rad, at most +-4 rad).
+    pub fn phi_range(&self, s: f64) -> (f64, f64) {
+        let closes = |phi: f64| self.pose(phi, s).is_ok();
+        (
+            closing_edge(&closes, -0.02, 4.0),
+            closing_edge(&closes, 0.02, 4.0),
+        )
+    }
+
+    /// [m] The range of rack travel at LCA angle `phi` in which the loops
+    /// close, from design outward (to within 1e-9 m, at most +-0.5 m).
+    pub fn s_range(&self, phi: f64) -> (f64, f64) {
+        let closes = |s: f64| self.pose(phi, s).is_ok();
+        (
+            closing_edge(&closes, -0.002, 0.5),
+            closing_edge(&closes, 0.002, 0.5),
+        )
+    }
+
     /// The LCA angle [rad] that puts the wheel centre at height `z` [m]
     /// with rack travel `s` [m] (Newton on the exact dz/dphi).
     pub fn phi_at_wheel_height(&self, z: f64, s: f64) -> Result<f64, PhysicsError> {
@@ -669,6 +689,32 @@ impl Geometry {
             })
         }
     }
+}
+
+/// The last coordinate from 0 in the direction of `step` at which
+/// `closes` holds: coarse steps to the first failure, then bisection (a few
+/// dozen loop closures, so an FMU can afford it at instantiation).
+fn closing_edge(closes: &dyn Fn(f64) -> bool, step: f64, limit: f64) -> f64 {
+    let mut inside = 0.0;
+    let mut outside = loop {
+        let next = inside + step;
+        if next.abs() > limit {
+            return inside;
+        }
+        if !closes(next) {
+            break next;
+        }
+        inside = next;
+    };
+    while (outside - inside).abs() > 1e-9 {
+        let mid = 0.5 * (inside + outside);
+        if closes(mid) {
+            inside = mid;
+        } else {
+            outside = mid;
+        }
+    }
+    inside
 }
 
 #[cfg(test)]
