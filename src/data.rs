@@ -16,6 +16,21 @@ pub const MANEUVER_HEADER: [&str; 8] = [
     "time", "F_wc_x", "F_wc_y", "F_wc_z", "M_wc_x", "M_wc_y", "M_wc_z", "s_rack",
 ];
 
+/// Write a maneuver file (`<path>`, [`MANEUVER_HEADER`]): time, the six hub
+/// loads in frame C and the rack command, as both load generators do.
+pub fn write_maneuver(
+    path: &Path,
+    time: &[f64],
+    hub: &[Vec<f64>; 6],
+    s_rack: &[f64],
+) -> Result<(), DataError> {
+    let columns: Vec<&[f64]> = std::iter::once(time)
+        .chain(hub.iter().map(Vec::as_slice))
+        .chain(std::iter::once(s_rack))
+        .collect();
+    write_csv(path, &MANEUVER_HEADER, &columns)
+}
+
 /// The first non-finite value of a maneuver's hub loads and rack command,
 /// as (row, channel name of [`MANEUVER_HEADER`]): what a generator refuses
 /// to write.

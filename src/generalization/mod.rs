@@ -28,7 +28,7 @@ pub mod vehicle;
 
 pub use events::EVENTS;
 
-use crate::data::{first_non_finite, write_csv, DataError, MANEUVER_HEADER, SAMPLE_TIME};
+use crate::data::{first_non_finite, write_maneuver, DataError, SAMPLE_TIME};
 use crate::maneuvers::filter::LowPass;
 use std::path::{Path, PathBuf};
 use vehicle::{Vehicle, VehicleParams, FL};
@@ -203,18 +203,7 @@ impl Event {
     /// Write `<dir>/<name>.csv` (the maneuver layout) and return its path.
     pub fn write_csv(&self, dir: &Path) -> Result<PathBuf, SuiteError> {
         let path = dir.join(format!("{}.csv", self.name));
-        let h = &self.hub;
-        let columns: [&[f64]; 8] = [
-            &self.time,
-            &h[0],
-            &h[1],
-            &h[2],
-            &h[3],
-            &h[4],
-            &h[5],
-            &self.s_rack,
-        ];
-        write_csv(&path, &MANEUVER_HEADER, &columns)?;
+        write_maneuver(&path, &self.time, &self.hub, &self.s_rack)?;
         Ok(path)
     }
 }

@@ -24,7 +24,7 @@ pub mod vehicle;
 pub use events::EVENTS;
 pub use sim::Record;
 
-use crate::data::{first_non_finite, write_csv, DataError, MANEUVER_HEADER};
+use crate::data::{first_non_finite, write_maneuver, DataError};
 use std::path::{Path, PathBuf};
 
 /// [-] default seed of the road profile
@@ -94,17 +94,7 @@ impl Maneuver {
     pub fn write_csv(&self, dir: &Path) -> Result<PathBuf, ManeuverError> {
         let path = dir.join(format!("{}.csv", self.name));
         let r = &self.record;
-        let columns: [&[f64]; 8] = [
-            &r.time,
-            &r.hub_fl[0],
-            &r.hub_fl[1],
-            &r.hub_fl[2],
-            &r.hub_fl[3],
-            &r.hub_fl[4],
-            &r.hub_fl[5],
-            &r.s_rack,
-        ];
-        write_csv(&path, &MANEUVER_HEADER, &columns)?;
+        write_maneuver(&path, &r.time, &r.hub_fl, &r.s_rack)?;
         Ok(path)
     }
 }

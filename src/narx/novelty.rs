@@ -6,11 +6,12 @@
 //! that is where they extrapolate (issue: F_lcas 25 N off on 600 N, a_wc_z
 //! three times the physics, and a channel-by-channel envelope silent). A
 //! grid of 8 bins per channel over the training box, with the cells the
-//! training inputs fell into, tells such combinations apart: on the test
-//! maneuvers (combinations of the training kind) it flags 0 to 0.6 % of
-//! the samples, on the generalization suite's slalom and brake-in-turn a
-//! quarter to a third (`weights/REPORT.md`). The check is a bit lookup,
-//! allocation-free, so the FMU runs it at every sample.
+//! training inputs fell into, tells such combinations apart: with the
+//! racetrack's cells it flags at most 0.5 % of the samples of ten of the
+//! eleven test maneuvers (braking_2: 22 %), and 37 % of the generalization
+//! suite's slalom and 22 % of its random combined excitation, which the
+//! channel ranges never flag (`weights/REPORT.md`). The check is a bit
+//! lookup, allocation-free, so the FMU runs it at every sample.
 //!
 //! Written by `wishbone envelope` into `weights/envelope.json` with the
 //! command line and the hashes of the data it was made from, read by the
