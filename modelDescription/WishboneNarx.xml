@@ -87,15 +87,15 @@
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 8 -->
-    <ScalarVariable name="a_wc_x" valueReference="7" causality="output" variability="discrete" initial="calculated" description="Acceleration of the wheel centre, chassis frame x (NARX a_wc network)">
+    <ScalarVariable name="a_wc_x" valueReference="7" causality="output" variability="discrete" initial="calculated" description="Acceleration of the wheel centre, chassis frame x (a_wc network projected onto the mechanism&apos;s motion)">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- 9 -->
-    <ScalarVariable name="a_wc_y" valueReference="8" causality="output" variability="discrete" initial="calculated" description="Acceleration of the wheel centre, chassis frame y (NARX a_wc network)">
+    <ScalarVariable name="a_wc_y" valueReference="8" causality="output" variability="discrete" initial="calculated" description="Acceleration of the wheel centre, chassis frame y (a_wc network projected onto the mechanism&apos;s motion)">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- 10 -->
-    <ScalarVariable name="a_wc_z" valueReference="9" causality="output" variability="discrete" initial="calculated" description="Acceleration of the wheel centre, chassis frame z (NARX a_wc network)">
+    <ScalarVariable name="a_wc_z" valueReference="9" causality="output" variability="discrete" initial="calculated" description="Acceleration of the wheel centre, chassis frame z (a_wc network projected onto the mechanism&apos;s motion)">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- 11 -->

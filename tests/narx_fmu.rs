@@ -8,7 +8,9 @@ use std::path::{Path, PathBuf};
 
 use wishbone::fmi::model::{Model, ModelError, Warning};
 use wishbone::narx::fmu::NarxFmu;
+use wishbone::narx::pose::PoseMap;
 use wishbone::narx::weights::load_model;
+use wishbone::physics::Suspension;
 
 const STATIC_F_WC_Z: f64 = 691.6;
 
@@ -109,7 +111,7 @@ fn held_static_load_is_an_equilibrium_from_t0() {
 }
 
 #[test]
-fn outputs_equal_the_library_closed_loop_and_rates_less_their_rest() {
+fn outputs_equal_the_library_closed_loop_less_its_rest_and_a_wc_projected() {
     let steps = 3000;
     // (resource, first output index, outputs, zero at rest): a_wc, q_lca.
     let nets = [("a_wc.json", 0, 3, true), ("q_lca.json", 12, 1, false)];
@@ -149,12 +151,22 @@ fn outputs_equal_the_library_closed_loop_and_rates_less_their_rest() {
     let mut fmu = NarxFmu::instantiate(&shipped()).unwrap();
     set_inputs(&mut fmu, &load(0));
     fmu.initialize().unwrap();
+    // a_wc is projected onto the mechanism's accelerations at the q_lca
+    // network's state: the same map on the library's outputs.
+    let mut map = PoseMap::new(Suspension::from_file(&shipped().join("suspension.json")).unwrap());
+    map.reset(outputs(&fmu)[12], load(0)[6]);
     for k in 0..steps {
         set_inputs(&mut fmu, &load(k));
         fmu.step(NarxFmu::SAMPLE_TIME).unwrap();
         let y = outputs(&fmu);
+        let q = want[1][k];
+        map.step_rack(load(k)[6]);
+        let a = &want[0][3 * k..3 * k + 3];
+        let projected = map.outputs(q, [a[0], a[1], a[2]], load(k)[6]).unwrap().a_wc;
+        map.advance(q);
         for (&(file, o, n, zero_at_rest), want) in nets.iter().zip(&want) {
             let (got, want) = (&y[o..o + n], &want[n * k..n * k + n]);
+            let want = if zero_at_rest { &projected[..] } else { want };
             if zero_at_rest {
                 // One Newton step per sample follows the fixed point with a
                 // second-order error: 1.2e-6 m/s2 at most for a_wc here.
@@ -330,8 +342,7 @@ fn a_combination_of_in_range_inputs_never_trained_on_drops_in_envelope() {
 #[test]
 fn positions_and_angles_are_the_q_lca_network_through_the_exact_kinematics() {
     let mut fmu = started();
-    let map =
-        wishbone::narx::pose::PoseMap::new(wishbone::physics::Suspension::default_front_left());
+    let map = PoseMap::new(Suspension::default_front_left());
     for k in 0..500 {
         let t = k as f64 * 1e-3;
         fmu.set_real(vr("F_wc_z"), STATIC_F_WC_Z + 200.0 * (9.0 * t).sin())
@@ -340,7 +351,7 @@ fn positions_and_angles_are_the_q_lca_network_through_the_exact_kinematics() {
     }
     // s_rack stayed 0, so the rack is at 0 and the pose is the map's.
     let q = fmu.get_real(vr("q_lca")).unwrap();
-    let want = map.outputs(q).unwrap();
+    let want = map.outputs(q, [0.0; 3], 0.0).unwrap();
     for (i, name) in [
         "r_wc_x", "r_wc_y", "r_wc_z", "q_lca", "l_sd", "toe", "camber",
     ]

@@ -10,7 +10,8 @@
 //! kinematics and strut law of `resources/suspension.json` (`narx::pose`):
 //! r_wc, l_sd, toe and camber from the angle and the rack travel, v_wc from
 //! its rate, F_lcas from the spring/damper/stop law on the strut's length
-//! and rate. So the two FMUs have the same outputs and one replaces the
+//! and rate; the a_wc network's vector is projected onto the accelerations
+//! the one-degree-of-freedom mechanism can have at that state. So the two FMUs have the same outputs and one replaces the
 //! other with no rewiring; and the outputs that come through the kinematics
 //! generalize where networks of their own did not (weights/REPORT.md: the
 //! F_lcas and v_wc networks, kept there for the comparison).
@@ -22,17 +23,13 @@
 //!
 //! - Delay states start at the closed loop's own equilibrium for the inputs
 //!   at `fmi2ExitInitializationMode`, so the outputs are right from t = 0.
-//! - a_wc and v_wc are the network's output less the network's own fixed
+//! - a_wc is the network's output less the network's own fixed
 //!   point for the current input. A chassis-fixed suspension under constant
-//!   loads comes to rest, so the true a_wc and v_wc are zero at every
+//!   loads comes to rest, so the true a_wc is zero at every
 //!   equilibrium; a network's small steady-state error, which a maneuver
 //!   with little wheel motion (straight-line acceleration, braking) turns
 //!   into a large nMAE, is removed while its dynamics stay. The fixed point
 //!   is followed by one warm-started Newton step per sample.
-//! - v_wc comes from its own network: integrating a_wc, the thesis' route,
-//!   integrates the a_wc network's errors too (nMAE 0.10 to 0.35 on the
-//!   test maneuvers even through a washout, against 0.0055 to 0.016 with
-//!   the network; `weights/REPORT.md`).
 //! - `in_envelope` is false while any input lies outside the range the
 //!   networks saw in training or the inputs together fall into a cell of
 //!   the 7-D input grid the training data never visited (`narx::novelty`);
@@ -117,9 +114,9 @@ const fn discrete(
 const VARIABLES: [Variable; 24] = concat(
     HUB_INPUTS,
     [
-        discrete("a_wc_x", VR_A_WC, "m/s2", "Acceleration of the wheel centre, chassis frame x (NARX a_wc network)"),
-        discrete("a_wc_y", VR_A_WC + 1, "m/s2", "Acceleration of the wheel centre, chassis frame y (NARX a_wc network)"),
-        discrete("a_wc_z", VR_A_WC + 2, "m/s2", "Acceleration of the wheel centre, chassis frame z (NARX a_wc network)"),
+        discrete("a_wc_x", VR_A_WC, "m/s2", "Acceleration of the wheel centre, chassis frame x (a_wc network projected onto the mechanism's motion)"),
+        discrete("a_wc_y", VR_A_WC + 1, "m/s2", "Acceleration of the wheel centre, chassis frame y (a_wc network projected onto the mechanism's motion)"),
+        discrete("a_wc_z", VR_A_WC + 2, "m/s2", "Acceleration of the wheel centre, chassis frame z (a_wc network projected onto the mechanism's motion)"),
         discrete("F_lcas_x", VR_F_LCAS, "N", "Force of the spring/damper on the lower control arm, chassis frame x (strut law on the q_lca network's strut motion)"),
         discrete("F_lcas_y", VR_F_LCAS + 1, "N", "Force of the spring/damper on the lower control arm, chassis frame y (strut law on the q_lca network's strut motion)"),
         discrete("F_lcas_z", VR_F_LCAS + 2, "N", "Force of the spring/damper on the lower control arm, chassis frame z (strut law on the q_lca network's strut motion)"),
@@ -273,15 +270,18 @@ impl NarxFmu {
     }
 
     /// F_lcas, v_wc, r_wc, l_sd, toe and camber from the q_lca network's
-    /// output, its rate and the rack state; the angle then joins the
-    /// history for the next sample's rate.
+    /// output, its rate and the rack state, and a_wc from the a_wc
+    /// network's output projected onto the mechanism's accelerations; the
+    /// angle then joins the history for the next sample's rate.
     fn update_pose(&mut self) -> Result<(), ModelError> {
         let slot = |vr: u32| (vr - VR_A_WC) as usize;
         let q = self.outputs[slot(VR_Q_LCA)];
+        let a_net = [self.outputs[0], self.outputs[1], self.outputs[2]];
         let y = self
             .pose
-            .outputs(q)
+            .outputs(q, a_net, self.inputs[N_INPUTS - 1])
             .map_err(|e| ModelError::Step(format!("pose from q_lca = {q} rad: {}", e.0)))?;
+        self.outputs[slot(VR_A_WC)..slot(VR_A_WC) + 3].copy_from_slice(&y.a_wc);
         self.outputs[slot(VR_F_LCAS)..slot(VR_F_LCAS) + 3].copy_from_slice(&y.f_lcas);
         self.outputs[slot(VR_V_WC)..slot(VR_V_WC) + 3].copy_from_slice(&y.v_wc);
         self.outputs[slot(VR_R_WC)..slot(VR_R_WC) + 3].copy_from_slice(&y.pose[..3]);

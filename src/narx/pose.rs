@@ -12,12 +12,31 @@
 //! of its own, v_wc at most 0.0018 against 0.040 (`weights/REPORT.md`; a
 //! direct r_wc network: thesis nMAE 0.0816).
 //!
+//! The wheel-centre acceleration keeps its own network, but the network's
+//! 3-vector is projected onto the accelerations the mechanism can have:
+//! with the rack's motion given, the suspension has one degree of freedom,
+//! so `a_wc = J q_ddot + a_rest`, with `J` the wheel centre's partial
+//! velocity for `q_lca` and `a_rest` the exact rack-driven and
+//! velocity-product part (the kinematics' acceleration pass at
+//! `q_ddot = 0`). The projection takes the `q_ddot` whose acceleration is
+//! nearest the network's (least squares): the error across the line is
+//! removed, and the part the rack drives through the steering kinematics,
+//! which the network misses on a quantized steering command, is exact.
+//! Worst a_wc nMAE on the generalization suite 0.0573 -> 0.0288,
+//! acceleration_2 from t = 1 s 0.0173 -> 0.0073 (`weights/REPORT.md`).
+//! The acceleration from the equation of motion at the network's state
+//! instead fails on quasi-static maneuvers (acceleration_1 nMAE 2.3): it is
+//! the small difference of the large spring and hub forces, and an angle
+//! error of 1e-5 rad is 0.03 m/s2.
+//!
 //! The rack travel itself needs no network: the rack actuator is a linear
 //! 30 Hz lag of `s_rack`, independent of the suspension, so it is
 //! integrated here exactly as WishbonePhysics integrates it (the same RK4
 //! at 1 ms on the same right-hand side, so the same bits).
 
 use std::sync::Arc;
+
+use nalgebra::Vector3;
 
 use crate::physics::dynamics::{rack_acceleration, strut_force, SpringDamper};
 use crate::physics::integrator::{rk4, STEP};
@@ -26,6 +45,8 @@ use crate::physics::Suspension;
 /// The outputs of the generalized coordinate, chassis frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PoseOutputs {
+    /// [m/s2] wheel-centre acceleration (the network's, projected).
+    pub a_wc: [f64; 3],
     /// [N] force of spring, damper and stops on the LCA.
     pub f_lcas: [f64; 3],
     /// [m/s] wheel-centre velocity.
@@ -108,12 +129,13 @@ impl PoseMap {
         (self.q_range.0..=self.q_range.1).contains(&q)
     }
 
-    /// The outputs at LCA angle `q` (held inside the mechanism's range)
-    /// and the current rack state; the LCA rate is the second-order
+    /// The outputs at LCA angle `q` (held inside the mechanism's range),
+    /// the a_wc network's output `a_net` and the current rack state under
+    /// the command `s_rack`; the LCA rate is the second-order
     /// backward difference over `q` and the last two samples (first order
     /// would lag half a sample: 0.0029 instead of 0.0006 F_lcas nMAE on the
     /// road profile).
-    pub fn outputs(&self, q: f64) -> Result<PoseOutputs, PoseError> {
+    pub fn outputs(&self, q: f64, a_net: [f64; 3], s_rack: f64) -> Result<PoseOutputs, PoseError> {
         let q = q.clamp(self.q_range.0, self.q_range.1);
         let [q1, q2] = self.q_past;
         let q_dot = (3.0 * q - 4.0 * q1 + q2) / (2.0 * STEP);
@@ -121,8 +143,14 @@ impl PoseMap {
         let pose = g.pose(q, self.s).map_err(|e| PoseError(e.to_string()))?;
         let vel = g.velocities(&pose, q_dot, self.s_dot);
         let strut = strut_force(&self.susp, &self.sd, &pose, &vel);
+        let s_ddot = rack_acceleration(&self.susp, self.s, self.s_dot, s_rack);
+        let a_rest = g.accelerations(&pose, &vel, 0.0, s_ddot).wheel_centre;
+        let j = g.velocities(&pose, 1.0, 0.0).wheel_centre;
+        let q_ddot = j.dot(&(Vector3::from(a_net) - a_rest)) / j.norm_squared();
+        let a = a_rest + j * q_ddot;
         let (r, v, f) = (pose.wheel_centre, vel.wheel_centre, strut.on_lca);
         Ok(PoseOutputs {
+            a_wc: [a.x, a.y, a.z],
             f_lcas: [f.x, f.y, f.z],
             v_wc: [v.x, v.y, v.z],
             pose: [
@@ -164,8 +192,13 @@ mod tests {
             map.step_rack(s_rack);
             assert_eq!(map.state()[0], physics.get_real(28).unwrap(), "rack at {k}");
             let q = physics.get_real(vr("q_lca")).unwrap();
-            let y = map.outputs(q).unwrap();
-            map.advance(q);
+            let a = physics.get_real(vr("a_wc_x")).unwrap();
+            let a = [
+                a,
+                physics.get_real(vr("a_wc_y")).unwrap(),
+                physics.get_real(vr("a_wc_z")).unwrap(),
+            ];
+            let y = map.outputs(q, a, s_rack).unwrap();
             for (i, name) in [
                 "r_wc_x", "r_wc_y", "r_wc_z", "q_lca", "l_sd", "toe", "camber",
             ]
@@ -178,10 +211,42 @@ mod tests {
                     "{name} at {k}"
                 );
             }
-            // The rate is a difference quotient of the exact angle: v_wc and
-            // the damper's share of F_lcas agree to its O(h^2) error.
+            // An error across the mechanism's line of accelerations is
+            // removed: the physics' a_wc plus a vector normal to the wheel
+            // centre's partial velocity gives the same a_wc.
+            let g = &map.susp.geometry;
+            let j = g
+                .velocities(&g.pose(q, map.state()[0]).unwrap(), 1.0, 0.0)
+                .wheel_centre;
+            let across = j.cross(&Vector3::z()).normalize() * 0.5;
+            let off = map
+                .outputs(
+                    q,
+                    [a[0] + across.x, a[1] + across.y, a[2] + across.z],
+                    s_rack,
+                )
+                .unwrap();
+            for i in 0..3 {
+                assert!(
+                    (off.a_wc[i] - y.a_wc[i]).abs() < 1e-9,
+                    "a_wc across the line at {k}: {:?} vs {:?}",
+                    off.a_wc,
+                    y.a_wc
+                );
+            }
+            map.advance(q);
+            // The rate is a difference quotient of the exact angle: v_wc,
+            // the velocity products of a_wc and the damper's share of
+            // F_lcas agree to its O(h^2) error; the physics' a_wc is on the
+            // line, so it comes back.
             if k > 2 {
                 for (i, c) in ["x", "y", "z"].iter().enumerate() {
+                    assert!(
+                        (y.a_wc[i] - a[i]).abs() < 1e-3 * (1.0 + a[i].abs()),
+                        "a_wc_{c} at {k}: {} vs {}",
+                        y.a_wc[i],
+                        a[i]
+                    );
                     let v = physics.get_real(vr(&format!("v_wc_{c}"))).unwrap();
                     assert!(
                         (y.v_wc[i] - v).abs() < 2e-3,
@@ -203,7 +268,7 @@ mod tests {
     fn an_angle_beyond_the_mechanism_is_held_at_its_edge() {
         let map = PoseMap::new(Suspension::default_front_left());
         assert!(map.in_range(0.0) && !map.in_range(5.0));
-        let edge = map.outputs(map.q_range.1).unwrap();
-        assert_eq!(map.outputs(5.0).unwrap(), edge);
+        let edge = map.outputs(map.q_range.1, [0.0; 3], 0.0).unwrap();
+        assert_eq!(map.outputs(5.0, [0.0; 3], 0.0).unwrap(), edge);
     }
 }

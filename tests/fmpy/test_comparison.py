@@ -2,8 +2,7 @@
 WishbonePhysics on the 11 test maneuvers (Co-Simulation, 1 ms), scored from
 t = 0. Writes target/report/ (table.md, results.json, one PNG per maneuver).
 The thresholds are what the shipped weights meet with margin; the issue's
-targets (F_lcas <= 0.01, a_wc <= 0.02) are in the report, and v_wc is held
-to the same 0.025 as a_wc."""
+targets are in the report."""
 
 from __future__ import annotations
 
@@ -17,18 +16,21 @@ FMU_DIR = ROOT / "target" / "fmu"
 REPORT = ROOT / "target" / "report"
 
 #: Overall nMAE from t = 0 that every test maneuver must stay under, with
-#: margin over the shipped model's worst maneuver: a_wc 0.0192 (dlc_100);
-#: through the q_lca network and the exact kinematics F_lcas 0.0008
+#: margin over the shipped model's worst maneuver: a_wc 0.0158 (dlc_100,
+#: the network projected onto the mechanism's accelerations); through the q_lca network and the exact kinematics F_lcas 0.0008
 #: (step_steer_1), v_wc 0.0009 (acceleration_2), r_wc 0.0006, q_lca and
 #: l_sd 0.0008, toe 0.0011, camber 0.0006. The issue's targets: a_wc 0.02,
 #: F_lcas 0.005, v_wc 0.02, r_wc 0.01.
-LIMITS = {"a_wc": 0.025, "F_lcas": 0.003, "v_wc": 0.005,
+LIMITS = {"a_wc": 0.02, "F_lcas": 0.003, "v_wc": 0.005,
           "r_wc": 0.005, "q_lca": 0.005, "l_sd": 0.005, "toe": 0.005, "camber": 0.005}
 
 #: Thesis Table 5-2 cells (from t = 1 s) the shipped model must beat: all of
-#: F_lcas and v_wc. a_wc still loses dlc_30, dlc_50 and acceleration_2
-#: (weights/REPORT.md), so its cells are reported, not asserted.
-BEATS_THESIS = ["F_lcas", "v_wc"]
+#: F_lcas and v_wc, and a_wc but on dlc_30 and dlc_50, which it loses
+#: (0.0748 and 0.0517 against 0.0025 and 0.0049: there a_wc_z spans only
+#: 0.024 m/s2, the wheel's answer to the 20 um steps of the quantized
+#: steering command; weights/REPORT.md).
+BEATS_THESIS = ["F_lcas", "v_wc", "a_wc"]
+LOSES_THESIS = {("dlc_30", "a_wc"), ("dlc_50", "a_wc")}
 
 
 @pytest.fixture(scope="module")
@@ -62,5 +64,7 @@ def test_report_has_every_maneuver_and_plot(results):
 @pytest.mark.parametrize("vector", BEATS_THESIS)
 def test_every_thesis_cell_is_beaten_in_its_own_metric(results, vector):
     for name in compare.MANEUVERS:
+        if (name, vector) in LOSES_THESIS:
+            continue
         ours = results[name]["from_1s"][vector]["nmae_overall"]
         assert ours < compare.THESIS[name][vector], (name, vector, ours)
