@@ -35,6 +35,9 @@ enum Command {
     Generalization(cli::generalization::Args),
     /// Hyperparameter grid search over N, n_u, n_y, activation, algorithm.
     Search(cli::search::SearchArgs),
+    /// One task of a `--cluster` run (started by ray/wishbone_ray.py).
+    #[command(hide = true)]
+    Task(cli::cluster::TaskArgs),
 }
 
 fn main() -> anyhow::Result<()> {
@@ -47,5 +50,6 @@ fn main() -> anyhow::Result<()> {
         Command::Excitation(args) => cli::excitation::run(args),
         Command::Coverage(args) => cli::coverage::run(args),
         Command::Envelope(args) => cli::envelope::run(args),
+        Command::Task(args) => cli::cluster::run_task(args),
     }
 }

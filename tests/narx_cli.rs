@@ -160,3 +160,140 @@ fn search_resumes_from_its_cache_without_retraining() {
     let md = search::markdown(&again);
     assert!(md.contains("| n_u = 1 |") && md.contains("n_y = 2"), "{md}");
 }
+
+/// The weights file without the lines that hold wall times and the command
+/// line, which differ from run to run.
+fn stable_lines(path: &Path) -> String {
+    let volatile = [
+        "\"seconds\":",
+        "\"time_ol_s\":",
+        "\"time_cl_s\":",
+        "\"time_total_s\":",
+        "\"command_line\":",
+    ];
+    std::fs::read_to_string(path)
+        .unwrap()
+        .lines()
+        .filter(|l| !volatile.iter().any(|v| l.trim_start().starts_with(v)))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+/// The `--cluster` protocol without Ray: what `ray/wishbone_ray.py` does
+/// (plan, run each task as `wishbone task` in its own directory, store its
+/// result), here in one process after another. Gives the in-process
+/// weights to the bit; returns how many tasks ran.
+fn drive_without_ray(args: &[&str], results: &Path, data: &Path) -> usize {
+    let bin = env!("CARGO_BIN_EXE_wishbone");
+    let mut ran = 0;
+    loop {
+        let plan = Command::new(bin)
+            .args(args)
+            .arg("--plan")
+            .arg(results)
+            .output()
+            .unwrap();
+        assert!(
+            plan.status.success(),
+            "{}",
+            String::from_utf8_lossy(&plan.stderr)
+        );
+        let plan: serde_json::Value = serde_json::from_slice(&plan.stdout).unwrap();
+        if plan["done"].as_bool().unwrap() {
+            return ran;
+        }
+        for task in plan["tasks"].as_array().unwrap() {
+            let name = task["name"].as_str().unwrap();
+            let work = results.join(format!("work-{name}"));
+            std::fs::create_dir_all(&work).unwrap();
+            std::fs::write(work.join("spec.json"), task["spec"].to_string()).unwrap();
+            for input in task["inputs"].as_array().unwrap() {
+                let input = input.as_str().unwrap();
+                std::fs::copy(results.join(input), work.join(input)).unwrap();
+            }
+            let status = Command::new(bin)
+                .args(["task", "--threads", "1", "--spec"])
+                .arg(work.join("spec.json"))
+                .arg("--data")
+                .arg(data)
+                .arg("--out")
+                .arg(work.join(name))
+                .status()
+                .unwrap();
+            assert!(status.success(), "task {name}");
+            std::fs::rename(work.join(name), results.join(name)).unwrap();
+            ran += 1;
+        }
+    }
+}
+
+#[test]
+fn train_as_tasks_gives_the_in_process_weights_and_resumes() {
+    let dir = tmp("tasks");
+    write_data(&dir);
+    let data = dir.to_str().unwrap();
+    let (ours, theirs) = (dir.join("in-process.json"), dir.join("tasks.json"));
+    let common = [
+        "train",
+        "--output",
+        "a_wc",
+        "--hidden",
+        "3",
+        "--n-u",
+        "2",
+        "--n-y",
+        "2",
+        "--restarts",
+        "3",
+        "--epochs-ol",
+        "3",
+        "--epochs-cl",
+        "2",
+        "--cl-candidates",
+        "2",
+        "--data",
+        data,
+        "--out",
+    ];
+    let status = Command::new(env!("CARGO_BIN_EXE_wishbone"))
+        .args(common)
+        .arg(&ours)
+        .args(["--threads", "2"])
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let results = dir.join("results");
+    let _ = std::fs::remove_dir_all(&results);
+    let args: Vec<&str> = common
+        .iter()
+        .copied()
+        .chain([theirs.to_str().unwrap()])
+        .collect();
+    // Data shipped to the task's node: a copy elsewhere.
+    let shipped = dir.join("shipped");
+    std::fs::create_dir_all(&shipped).unwrap();
+    for f in ["racetrack.csv", "racetrack.targets.csv"] {
+        std::fs::copy(dir.join(f), shipped.join(f)).unwrap();
+    }
+    assert_eq!(drive_without_ray(&args, &results, &shipped), 6);
+    assert_eq!(stable_lines(&theirs), stable_lines(&ours));
+    // Resume: only what the results directory lacks runs again.
+    std::fs::remove_file(results.join("ol-0002.cbor")).unwrap();
+    std::fs::remove_file(results.join("cl-0000.cbor")).unwrap();
+    assert_eq!(drive_without_ray(&args, &results, &shipped), 2);
+    assert_eq!(stable_lines(&theirs), stable_lines(&ours));
+    // Other arguments must not reuse these results.
+    let mut other = args.clone();
+    other[10] = "4";
+    let plan = Command::new(env!("CARGO_BIN_EXE_wishbone"))
+        .args(&other)
+        .arg("--plan")
+        .arg(&results)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&plan.stderr);
+    assert!(
+        !plan.status.success() && err.contains("holds results of other arguments"),
+        "{err}"
+    );
+}

@@ -1,5 +1,6 @@
 //! One module per `wishbone` subcommand.
 
+pub mod cluster;
 pub mod coverage;
 pub mod envelope;
 pub mod excitation;
@@ -13,11 +14,12 @@ use std::path::PathBuf;
 
 use anyhow::Context;
 use clap::Args;
+use serde::{Deserialize, Serialize};
 use wishbone::narx::{dataset, procedure::TrainingData};
 
 /// The arguments `train` and `search` share: which training signals, and
 /// the worker-thread count (results do not depend on it).
-#[derive(Args, Debug, Clone)]
+#[derive(Args, Debug, Clone, Serialize, Deserialize)]
 pub struct DataArgs {
     /// Directory with `<name>.csv` and `<name>.targets.csv`.
     #[arg(long, default_value = "target/data")]

@@ -1,18 +1,23 @@
 //! `wishbone train`: the thesis procedure on the maneuver data, writing the
 //! weights file and a Table 5-1 row.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::Duration;
 
 use anyhow::Context;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
+use serde::{Deserialize, Serialize};
 use wishbone::narx::network::Activation;
-use wishbone::narx::procedure::{self, Event, Phase, ProcedureOptions, Report};
+use wishbone::narx::procedure::{
+    self, cl_selection, Event, Finished, Opened, Phase, ProcedureOptions, Report, Setup, Trained,
+};
 use wishbone::narx::train::Algorithm;
 use wishbone::narx::weights::{DataFile, TrainingRecord, WeightsFile};
 
-#[derive(Args, Debug, Clone)]
+use super::cluster::{self, ClusterArgs, Plan, Task, TaskSpec};
+
+#[derive(Args, Debug, Clone, Serialize, Deserialize)]
 pub struct TrainArgs {
     #[command(flatten)]
     pub data: super::DataArgs,
@@ -58,12 +63,12 @@ pub struct TrainArgs {
     /// Markdown summary to write (default: the weights path with `.md`).
     #[arg(long)]
     pub summary: Option<PathBuf>,
+    #[command(flatten)]
+    pub cluster: ClusterArgs,
 }
 
-pub fn run(args: TrainArgs) -> anyhow::Result<()> {
-    let (data, files) = args.data.load()?;
-    let output = &args.data.output;
-    let opts = ProcedureOptions {
+fn options(args: &TrainArgs) -> ProcedureOptions {
+    ProcedureOptions {
         hidden: args.hidden,
         n_u: args.n_u,
         n_y: args.n_y,
@@ -75,7 +80,20 @@ pub fn run(args: TrainArgs) -> anyhow::Result<()> {
         seed: args.seed,
         time_limit: args.time_limit.map(Duration::from_secs_f64),
         cl_candidates: args.cl_candidates,
-    };
+    }
+}
+
+pub fn run(args: TrainArgs) -> anyhow::Result<()> {
+    if let Some(dir) = &args.cluster.plan {
+        return plan(&args, dir);
+    }
+    if let Some(address) = &args.cluster.cluster {
+        let default = PathBuf::from(format!("target/ray/train-{}", args.data.output));
+        return cluster::run_on_cluster(&args.cluster, address, &default);
+    }
+    let (data, files) = args.data.load()?;
+    let output = &args.data.output;
+    let opts = options(&args);
     eprintln!(
         "training {} ({} samples, {} inputs -> {} outputs), N = {}, n_u = {}, n_y = {}, {} restarts",
         output,
@@ -112,7 +130,27 @@ pub fn run(args: TrainArgs) -> anyhow::Result<()> {
     };
     let trained = procedure::run(&data, &opts, &on_event).context("training")?;
     bar.finish_and_clear();
+    let (table, paths) = write_outputs(
+        &args,
+        &trained,
+        &files,
+        std::env::args().collect::<Vec<_>>().join(" "),
+    )?;
+    println!("{table}");
+    println!("{paths}");
+    Ok(())
+}
 
+/// Write the weights file and the summary row as the in-process run does;
+/// returns the table and the line naming both files.
+fn write_outputs(
+    args: &TrainArgs,
+    trained: &Trained,
+    files: &[PathBuf],
+    command_line: String,
+) -> anyhow::Result<(String, String)> {
+    let output = &args.data.output;
+    let opts = options(args);
     let out = args
         .out
         .clone()
@@ -124,7 +162,7 @@ pub fn run(args: TrainArgs) -> anyhow::Result<()> {
         .context("hashing the data files")?;
     let record = TrainingRecord {
         seed: args.seed,
-        command_line: std::env::args().collect::<Vec<_>>().join(" "),
+        command_line,
         data_files,
         epochs_ol_max: opts.epochs_ol,
         epochs_cl_max: opts.epochs_cl,
@@ -144,9 +182,134 @@ pub fn run(args: TrainArgs) -> anyhow::Result<()> {
         trained.report.markdown_row()
     );
     std::fs::write(&summary, &table).with_context(|| format!("writing {}", summary.display()))?;
-    println!("{table}");
-    println!("weights: {}  summary: {}", out.display(), summary.display());
+    let paths = format!("weights: {}  summary: {}", out.display(), summary.display());
+    Ok((table, paths))
+}
+
+/// Phase 1 of one restart, as a cluster task.
+pub fn open_loop_task(args: &TrainArgs, restart: usize) -> anyhow::Result<Opened> {
+    let (data, _) = args.data.load()?;
+    let setup = Setup::new(&data, &options(args)).context("training")?;
+    Ok(setup.open_loop(restart, &|_| {}))
+}
+
+/// Phase 2 of one restart, as a cluster task.
+pub fn closed_loop_task(
+    args: &TrainArgs,
+    opened: Opened,
+    selected: bool,
+) -> anyhow::Result<Finished> {
+    let (data, _) = args.data.load()?;
+    let setup = Setup::new(&data, &options(args)).context("training")?;
+    Ok(setup.closed_loop(opened, selected, &|_| {}))
+}
+
+fn ol_name(restart: usize) -> String {
+    format!("ol-{restart:04}.cbor")
+}
+
+fn cl_name(restart: usize) -> String {
+    format!("cl-{restart:04}.cbor")
+}
+
+/// `--plan DIR` (the Ray driver's step): the open-loop restarts missing
+/// from `dir`; once all are there, the closed-loop phase of each restart
+/// missing (which restarts are closed-loop trained is decided here, from
+/// all open-loop results, as [`procedure::run`] decides it); once those
+/// are there too, the best restart kept and written as in-process.
+fn plan(args: &TrainArgs, dir: &Path) -> anyhow::Result<()> {
+    let (data, files) = args.data.load()?;
+    let opts = options(args);
+    let setup = Setup::new(&data, &opts).context("training")?;
+    // What the results depend on: not where they are written, nor how
+    // they are run.
+    let mut config = args.clone();
+    config.out = None;
+    config.summary = None;
+    config.cluster = ClusterArgs::default();
+    config.data.threads = None;
+    let config = serde_json::to_value(&config).expect("arguments serialise");
+    let elapsed = cluster::open_results(dir, config, &files)?;
+    let tasks_for = |kind: &dyn Fn(usize) -> Option<Task>| -> Vec<Task> {
+        (0..opts.restarts).filter_map(kind).collect()
+    };
+    let pending = |tasks: Vec<Task>| {
+        cluster::emit(&Plan {
+            done: false,
+            data_files: files.clone(),
+            tasks,
+        })
+    };
+    let task_args = TrainArgs {
+        cluster: ClusterArgs::default(),
+        ..args.clone()
+    };
+
+    let open = tasks_for(&|restart| {
+        (!dir.join(ol_name(restart)).exists()).then(|| Task {
+            name: ol_name(restart),
+            spec: TaskSpec::OpenLoop {
+                train: task_args.clone(),
+                restart,
+            },
+            inputs: Vec::new(),
+        })
+    });
+    if !open.is_empty() {
+        pending(open);
+        return Ok(());
+    }
+    let opened = (0..opts.restarts)
+        .map(|r| read_result::<Opened>(dir, &ol_name(r), r, |o| o.restart))
+        .collect::<anyhow::Result<Vec<_>>>()?;
+    let vals: Vec<f64> = opened.iter().map(|o| o.val_sse_cl).collect();
+    let selected = cl_selection(&vals, opts.cl_candidates);
+    let closed = tasks_for(&|restart| {
+        (!dir.join(cl_name(restart)).exists()).then(|| Task {
+            name: cl_name(restart),
+            spec: TaskSpec::ClosedLoop {
+                train: task_args.clone(),
+                opened: ol_name(restart),
+                selected: selected[restart],
+            },
+            inputs: vec![ol_name(restart)],
+        })
+    });
+    if !closed.is_empty() {
+        pending(closed);
+        return Ok(());
+    }
+    let finished = (0..opts.restarts)
+        .map(|r| read_result::<Finished>(dir, &cl_name(r), r, |f| f.summary.restart))
+        .collect::<anyhow::Result<Vec<_>>>()?;
+    let trained = setup.finish(finished, elapsed).context("training")?;
+    let (table, paths) = write_outputs(args, &trained, &files, cluster::user_command_line())?;
+    eprintln!("{table}\n{paths}");
+    cluster::emit(&Plan {
+        done: true,
+        data_files: files,
+        tasks: Vec::new(),
+    });
     Ok(())
+}
+
+/// A task result of restart `restart` from the results directory.
+fn read_result<T: serde::de::DeserializeOwned>(
+    dir: &Path,
+    name: &str,
+    restart: usize,
+    restart_of: impl Fn(&T) -> usize,
+) -> anyhow::Result<T> {
+    let path = dir.join(name);
+    let value: T = cluster::read_cbor(&path)?;
+    if restart_of(&value) != restart {
+        anyhow::bail!(
+            "{}: holds restart {}, expected {restart}",
+            path.display(),
+            restart_of(&value)
+        );
+    }
+    Ok(value)
 }
 
 fn phase_name(p: Phase) -> &'static str {

@@ -11,7 +11,9 @@
 //! then the closed-loop phase (optionally only for the most promising
 //! `cl_candidates`, ranked on the validation block). Restart `r` draws its weights from the
 //! ChaCha8 stream `r` of `seed`, so the result does not depend on the
-//! thread count.
+//! thread count. Each phase of a restart is a [`Setup`] method on serialisable
+//! inputs and outputs, so that `wishbone train --cluster` runs them as
+//! separate tasks and combines them with the same code to the same bits.
 
 use std::time::{Duration, Instant};
 
@@ -282,6 +284,294 @@ fn test_nmae(net: &Narx, output_norm: &MapMinMax, s: &Series, d: &Division) -> f
     }
 }
 
+/// A restart after phase 1 (open-loop training), as the closed-loop phase
+/// and the candidate ranking need it. Serialisable so that a distributed
+/// run (`wishbone train --cluster`) can train each restart in its own task
+/// and hand the result to the next phase bit for bit.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Opened {
+    pub restart: usize,
+    /// Parameter vector after open-loop training (layout of [`Narx`]).
+    pub weights: Vec<f64>,
+    pub open_loop: Outcome,
+    pub mse_test_ol: f64,
+    pub mse_test_cl_after_ol: f64,
+    /// Closed-loop validation SSE, the candidate ranking (+inf if it
+    /// diverged).
+    pub val_sse_cl: f64,
+}
+
+/// A restart after phase 2: the kept network and its summary.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Finished {
+    pub weights: Vec<f64>,
+    pub summary: RestartSummary,
+}
+
+/// What every restart shares: architecture, normalisation, division and
+/// training options, fitted once on all data. Each phase of a restart is a
+/// method, so the in-process procedure ([`run`]) and a distributed one run
+/// the same code on the same inputs.
+#[derive(Debug, Clone)]
+pub struct Setup<'a> {
+    data: &'a TrainingData,
+    opts: ProcedureOptions,
+    arch: Architecture,
+    input_norm: MapMinMax,
+    output_norm: MapMinMax,
+    series: Series,
+    d: Division,
+    ol_opts: TrainOptions,
+    cl_opts: TrainOptions,
+    input_envelope: Envelope,
+}
+
+impl<'a> Setup<'a> {
+    /// Check the options against the data, normalise and divide.
+    pub fn new(data: &'a TrainingData, opts: &ProcedureOptions) -> Result<Self, ProcedureError> {
+        let (nu, ny) = (data.input_names.len(), data.output_names.len());
+        let arch = Architecture {
+            n_inputs: nu,
+            n_outputs: ny,
+            hidden: opts.hidden,
+            n_u: opts.n_u,
+            n_y: opts.n_y,
+            activation: opts.activation,
+        };
+        arch.check().map_err(ProcedureError::Architecture)?;
+        if opts.restarts == 0 {
+            return Err(ProcedureError::NoRestarts);
+        }
+        if data.u.len() % nu != 0
+            || data.y.len() % ny != 0
+            || data.u.len() / nu != data.y.len() / ny
+        {
+            return Err(ProcedureError::Shape {
+                u: data.u.len(),
+                y: data.y.len(),
+                nu,
+                ny,
+            });
+        }
+        let len = data.len();
+        let need = arch.max_delay() + 20;
+        if len <= need {
+            return Err(ProcedureError::TooShort { len, need });
+        }
+        let input_norm = MapMinMax::fit(&data.u, nu);
+        let output_norm = MapMinMax::fit(&data.y, ny);
+        let series = Series {
+            u: input_norm.apply_all(&data.u),
+            y: output_norm.apply_all(&data.y),
+            n_inputs: nu,
+            n_outputs: ny,
+        };
+        let d = divideblock(len, arch.max_delay(), (0.7, 0.15, 0.15));
+        let mut ol_opts = TrainOptions::new(opts.algorithm, opts.epochs_ol);
+        ol_opts.time_limit = opts.time_limit;
+        let mut cl_opts = TrainOptions::new(opts.algorithm, opts.epochs_cl);
+        cl_opts.time_limit = opts.time_limit;
+        let input_envelope = Envelope::of(&data.u[d.train.start * nu..d.train.end * nu], nu);
+        Ok(Self {
+            data,
+            opts: opts.clone(),
+            arch,
+            input_norm,
+            output_norm,
+            series,
+            d,
+            ol_opts,
+            cl_opts,
+            input_envelope,
+        })
+    }
+
+    fn window(&self) -> Window<'_> {
+        Window {
+            series: &self.series,
+            start: self.d.start,
+            train: self.d.train.clone(),
+            val: self.d.val.clone(),
+        }
+    }
+
+    fn train_u(&self) -> &[f64] {
+        let nu = self.arch.n_inputs;
+        &self.data.u[self.d.train.start * nu..self.d.train.end * nu]
+    }
+
+    fn model_of(&self, net: Narx) -> NarxModel {
+        NarxModel {
+            net,
+            input_names: self.data.input_names.clone(),
+            output_names: self.data.output_names.clone(),
+            input_norm: self.input_norm.clone(),
+            output_norm: self.output_norm.clone(),
+            input_envelope: self.input_envelope.clone(),
+        }
+    }
+
+    fn settling_of(&self, net: &Narx) -> Settling {
+        settling::check(&self.model_of(net.clone()), self.train_u())
+    }
+
+    /// Phase 1 of `restart`: Nguyen–Widrow weights from ChaCha8 stream
+    /// `restart` of the seed, open-loop training, close the loop and test.
+    pub fn open_loop(&self, restart: usize, on_event: &(dyn Fn(&Event) + Sync)) -> Opened {
+        let (series, d) = (&self.series, &self.d);
+        let mut rng = ChaCha8Rng::seed_from_u64(self.opts.seed);
+        rng.set_stream(restart as u64);
+        let mut net = initnw(self.arch, &mut rng);
+        let ol = train::train(
+            &mut net,
+            &self.window(),
+            Loop::Open,
+            &self.ol_opts,
+            &mut |e| {
+                on_event(&Event::Epoch {
+                    restart,
+                    phase: Phase::OpenLoop,
+                    epoch: *e,
+                })
+            },
+        );
+        on_event(&Event::PhaseDone {
+            restart,
+            phase: Phase::OpenLoop,
+            epochs: ol.epochs,
+            max_epochs: self.opts.epochs_ol,
+        });
+        let n_test = (d.test.len() * self.arch.n_outputs) as f64;
+        let mse_test_ol = train::sse(&net, series, d.start, d.test.clone(), Loop::Open) / n_test;
+        let mse_after_ol = cl_test_mse(&net, series, d);
+        let val = train::sse(&net, series, d.start, d.val.clone(), Loop::Closed);
+        Opened {
+            restart,
+            weights: net.w,
+            open_loop: ol,
+            mse_test_ol,
+            mse_test_cl_after_ol: mse_after_ol,
+            val_sse_cl: if val.is_finite() { val } else { f64::INFINITY },
+        }
+    }
+
+    /// Phase 2 of a restart: closed-loop training if it is `selected`
+    /// (see [`cl_selection`]) and test; keep whichever of the open- and
+    /// closed-loop-trained networks settles, and of those (or of both)
+    /// whichever tests better in closed loop.
+    pub fn closed_loop(
+        &self,
+        opened: Opened,
+        selected: bool,
+        on_event: &(dyn Fn(&Event) + Sync),
+    ) -> Finished {
+        let (series, d) = (&self.series, &self.d);
+        let restart = opened.restart;
+        let mse_after_ol = opened.mse_test_cl_after_ol;
+        let net = Narx::new(self.arch, opened.weights);
+        let (kept, cl, mse_cl, kept_cl, settling) = if self.opts.epochs_cl > 0 && selected {
+            let mut cl_net = net.clone();
+            let cl = train::train(
+                &mut cl_net,
+                &self.window(),
+                Loop::Closed,
+                &self.cl_opts,
+                &mut |e| {
+                    on_event(&Event::Epoch {
+                        restart,
+                        phase: Phase::ClosedLoop,
+                        epoch: *e,
+                    })
+                },
+            );
+            on_event(&Event::PhaseDone {
+                restart,
+                phase: Phase::ClosedLoop,
+                epochs: cl.epochs,
+                max_epochs: self.opts.epochs_cl,
+            });
+            let mse_cl = cl_test_mse(&cl_net, series, d);
+            let (s_cl, s_ol) = (self.settling_of(&cl_net), self.settling_of(&net));
+            let keep_cl = match (s_cl.settled(), s_ol.settled()) {
+                (true, false) => true,
+                (false, true) => false,
+                _ => mse_cl <= mse_after_ol,
+            };
+            if keep_cl {
+                (cl_net, Some(cl), mse_cl, true, s_cl)
+            } else {
+                (net, Some(cl), mse_after_ol, false, s_ol)
+            }
+        } else {
+            on_event(&Event::PhaseDone {
+                restart,
+                phase: Phase::ClosedLoop,
+                epochs: 0,
+                max_epochs: self.opts.epochs_cl,
+            });
+            let s_ol = self.settling_of(&net);
+            (net, None, mse_after_ol, false, s_ol)
+        };
+        let nmae_test_cl = test_nmae(&kept, &self.output_norm, series, d);
+        Finished {
+            weights: kept.w,
+            summary: RestartSummary {
+                restart,
+                open_loop: opened.open_loop,
+                closed_loop: cl,
+                mse_test_ol: opened.mse_test_ol,
+                mse_test_cl_after_ol: mse_after_ol,
+                mse_test_cl: mse_cl,
+                nmae_test_cl,
+                kept_closed_loop: kept_cl,
+                settling: Some(settling),
+            },
+        }
+    }
+
+    /// Keep the best of all restarts (`finished`, restart order): settled
+    /// networks first, then the closed-loop test error. `wall` is the wall
+    /// time of the whole procedure for the report [s].
+    pub fn finish(&self, finished: Vec<Finished>, wall: f64) -> Result<Trained, ProcedureError> {
+        let unsettled = |s: &RestartSummary| !s.settling.is_some_and(|c| c.settled());
+        let best = finished
+            .iter()
+            .enumerate()
+            .filter(|(_, f)| f.summary.mse_test_cl.is_finite())
+            .min_by(|a, b| {
+                let (a, b) = (&a.1.summary, &b.1.summary);
+                unsettled(a)
+                    .cmp(&unsettled(b))
+                    .then(a.mse_test_cl.total_cmp(&b.mse_test_cl))
+            })
+            .map(|(i, _)| i)
+            .ok_or(ProcedureError::AllDiverged)?;
+        let summary = finished[best].summary.clone();
+        let model = self.model_of(Narx::new(self.arch, finished[best].weights.clone()));
+        let report = report(&model, self.data, &self.d, &self.opts, &summary, wall);
+        Ok(Trained {
+            model,
+            report,
+            restarts: finished.into_iter().map(|f| f.summary).collect(),
+        })
+    }
+}
+
+/// Which restarts go on to closed-loop training, from their closed-loop
+/// validation errors (restart order): all (thesis, `cl_candidates` `None`),
+/// or the `cl_candidates` lowest, ties to the lower restart.
+pub fn cl_selection(val_sse_cl: &[f64], cl_candidates: Option<usize>) -> Vec<bool> {
+    let n = val_sse_cl.len();
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_by(|&a, &b| val_sse_cl[a].total_cmp(&val_sse_cl[b]).then(a.cmp(&b)));
+    let chosen = cl_candidates.unwrap_or(n).min(n);
+    let mut selected = vec![false; n];
+    for &r in &order[..chosen] {
+        selected[r] = true;
+    }
+    selected
+}
+
 /// Run the procedure. `on_event` is called from worker threads.
 pub fn run(
     data: &TrainingData,
@@ -289,197 +579,21 @@ pub fn run(
     on_event: &(dyn Fn(&Event) + Sync),
 ) -> Result<Trained, ProcedureError> {
     let clock = Instant::now();
-    let (nu, ny) = (data.input_names.len(), data.output_names.len());
-    let arch = Architecture {
-        n_inputs: nu,
-        n_outputs: ny,
-        hidden: opts.hidden,
-        n_u: opts.n_u,
-        n_y: opts.n_y,
-        activation: opts.activation,
-    };
-    arch.check().map_err(ProcedureError::Architecture)?;
-    if opts.restarts == 0 {
-        return Err(ProcedureError::NoRestarts);
-    }
-    if data.u.len() % nu != 0 || data.y.len() % ny != 0 || data.u.len() / nu != data.y.len() / ny {
-        return Err(ProcedureError::Shape {
-            u: data.u.len(),
-            y: data.y.len(),
-            nu,
-            ny,
-        });
-    }
-    let len = data.len();
-    let need = arch.max_delay() + 20;
-    if len <= need {
-        return Err(ProcedureError::TooShort { len, need });
-    }
-    let input_norm = MapMinMax::fit(&data.u, nu);
-    let output_norm = MapMinMax::fit(&data.y, ny);
-    let series = Series {
-        u: input_norm.apply_all(&data.u),
-        y: output_norm.apply_all(&data.y),
-        n_inputs: nu,
-        n_outputs: ny,
-    };
-    let d = divideblock(len, arch.max_delay(), (0.7, 0.15, 0.15));
-    let win = Window {
-        series: &series,
-        start: d.start,
-        train: d.train.clone(),
-        val: d.val.clone(),
-    };
-    let mut ol_opts = TrainOptions::new(opts.algorithm, opts.epochs_ol);
-    ol_opts.time_limit = opts.time_limit;
-    let mut cl_opts = TrainOptions::new(opts.algorithm, opts.epochs_cl);
-    cl_opts.time_limit = opts.time_limit;
-
-    // Phase 1, every restart: initialise, open-loop training, close the
-    // loop and test.
-    let n_test = (d.test.len() * ny) as f64;
-    let opened: Vec<(Narx, Outcome, f64, f64, f64)> = (0..opts.restarts)
+    let setup = Setup::new(data, opts)?;
+    let opened: Vec<Opened> = (0..opts.restarts)
         .into_par_iter()
-        .map(|restart| {
-            let mut rng = ChaCha8Rng::seed_from_u64(opts.seed);
-            rng.set_stream(restart as u64);
-            let mut net = initnw(arch, &mut rng);
-            let ol = train::train(&mut net, &win, Loop::Open, &ol_opts, &mut |e| {
-                on_event(&Event::Epoch {
-                    restart,
-                    phase: Phase::OpenLoop,
-                    epoch: *e,
-                })
-            });
-            on_event(&Event::PhaseDone {
-                restart,
-                phase: Phase::OpenLoop,
-                epochs: ol.epochs,
-                max_epochs: opts.epochs_ol,
-            });
-            let mse_test_ol =
-                train::sse(&net, &series, d.start, d.test.clone(), Loop::Open) / n_test;
-            let mse_after_ol = cl_test_mse(&net, &series, &d);
-            let val = train::sse(&net, &series, d.start, d.val.clone(), Loop::Closed);
-            let val = if val.is_finite() { val } else { f64::INFINITY };
-            (net, ol, mse_test_ol, mse_after_ol, val)
-        })
+        .map(|restart| setup.open_loop(restart, on_event))
         .collect();
-    // Which restarts go on to closed-loop training: all (thesis), or the
-    // best `cl_candidates` by closed-loop validation error.
-    let mut order: Vec<usize> = (0..opts.restarts).collect();
-    order.sort_by(|&a, &b| opened[a].4.total_cmp(&opened[b].4).then(a.cmp(&b)));
-    let chosen = opts
-        .cl_candidates
-        .unwrap_or(opts.restarts)
-        .min(opts.restarts);
-    let selected: Vec<bool> = (0..opts.restarts)
-        .map(|r| order[..chosen].contains(&r))
-        .collect();
-
-    let train_u = &data.u[d.train.start * nu..d.train.end * nu];
-    let input_envelope = Envelope::of(train_u, nu);
-    let model_of = |net: Narx| NarxModel {
-        net,
-        input_names: data.input_names.clone(),
-        output_names: data.output_names.clone(),
-        input_norm: input_norm.clone(),
-        output_norm: output_norm.clone(),
-        input_envelope: input_envelope.clone(),
-    };
-    let settling_of = |net: &Narx| settling::check(&model_of(net.clone()), train_u);
-
-    // Phase 2: closed-loop training and test; keep whichever of the open-
-    // and closed-loop-trained networks settles, and of those (or of both)
-    // whichever tests better in closed loop.
-    let results: Vec<(Narx, RestartSummary)> = opened
+    let vals: Vec<f64> = opened.iter().map(|o| o.val_sse_cl).collect();
+    let selected = cl_selection(&vals, opts.cl_candidates);
+    let finished: Vec<Finished> = opened
         .into_par_iter()
-        .enumerate()
-        .map(|(restart, (net, ol, mse_test_ol, mse_after_ol, _))| {
-            let (kept, cl, mse_cl, kept_cl, settling) = if opts.epochs_cl > 0 && selected[restart] {
-                let mut cl_net = net.clone();
-                let cl = train::train(&mut cl_net, &win, Loop::Closed, &cl_opts, &mut |e| {
-                    on_event(&Event::Epoch {
-                        restart,
-                        phase: Phase::ClosedLoop,
-                        epoch: *e,
-                    })
-                });
-                on_event(&Event::PhaseDone {
-                    restart,
-                    phase: Phase::ClosedLoop,
-                    epochs: cl.epochs,
-                    max_epochs: opts.epochs_cl,
-                });
-                let mse_cl = cl_test_mse(&cl_net, &series, &d);
-                let (s_cl, s_ol) = (settling_of(&cl_net), settling_of(&net));
-                let keep_cl = match (s_cl.settled(), s_ol.settled()) {
-                    (true, false) => true,
-                    (false, true) => false,
-                    _ => mse_cl <= mse_after_ol,
-                };
-                if keep_cl {
-                    (cl_net, Some(cl), mse_cl, true, s_cl)
-                } else {
-                    (net, Some(cl), mse_after_ol, false, s_ol)
-                }
-            } else {
-                on_event(&Event::PhaseDone {
-                    restart,
-                    phase: Phase::ClosedLoop,
-                    epochs: 0,
-                    max_epochs: opts.epochs_cl,
-                });
-                let s_ol = settling_of(&net);
-                (net, None, mse_after_ol, false, s_ol)
-            };
-            let nmae_test_cl = test_nmae(&kept, &output_norm, &series, &d);
-            (
-                kept,
-                RestartSummary {
-                    restart,
-                    open_loop: ol,
-                    closed_loop: cl,
-                    mse_test_ol,
-                    mse_test_cl_after_ol: mse_after_ol,
-                    mse_test_cl: mse_cl,
-                    nmae_test_cl,
-                    kept_closed_loop: kept_cl,
-                    settling: Some(settling),
-                },
-            )
+        .map(|o| {
+            let chosen = selected[o.restart];
+            setup.closed_loop(o, chosen, on_event)
         })
         .collect();
-
-    // Settled networks first, then the closed-loop test error.
-    let unsettled = |s: &RestartSummary| !s.settling.is_some_and(|c| c.settled());
-    let best = results
-        .iter()
-        .enumerate()
-        .filter(|(_, (_, s))| s.mse_test_cl.is_finite())
-        .min_by(|a, b| {
-            let (a, b) = (&a.1 .1, &b.1 .1);
-            unsettled(a)
-                .cmp(&unsettled(b))
-                .then(a.mse_test_cl.total_cmp(&b.mse_test_cl))
-        })
-        .map(|(i, _)| i)
-        .ok_or(ProcedureError::AllDiverged)?;
-    let (net, summary) = results[best].clone();
-    let model = model_of(net);
-    let report = report(
-        &model,
-        data,
-        &d,
-        opts,
-        &summary,
-        clock.elapsed().as_secs_f64(),
-    );
-    Ok(Trained {
-        model,
-        report,
-        restarts: results.into_iter().map(|(_, s)| s).collect(),
-    })
+    setup.finish(finished, clock.elapsed().as_secs_f64())
 }
 
 fn report(

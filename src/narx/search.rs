@@ -179,34 +179,7 @@ pub fn run(
             rows.push(r.clone());
             continue;
         }
-        let clock = Instant::now();
-        let trained = procedure::run(data, &point, &|e| on_event(&point, e)).map_err(|source| {
-            SearchError::Point {
-                hidden: point.hidden,
-                n_u: point.n_u,
-                n_y: point.n_y,
-                source,
-            }
-        })?;
-        let nmae: Vec<f64> = trained.restarts.iter().map(|r| r.nmae_test_cl).collect();
-        let mse: Vec<f64> = trained.restarts.iter().map(|r| r.mse_test_cl).collect();
-        let row = SearchRow {
-            hidden: point.hidden,
-            n_u: point.n_u,
-            n_y: point.n_y,
-            activation: point.activation,
-            algorithm: point.algorithm,
-            restarts: point.restarts,
-            epochs_ol: point.epochs_ol,
-            epochs_cl: point.epochs_cl,
-            seed: point.seed,
-            parameters: trained.model.net.arch.n_params(),
-            median_nmae_cl: median(nmae.clone()),
-            best_nmae_cl: nmae.iter().copied().fold(f64::INFINITY, f64::min),
-            median_mse_cl: median(mse.clone()),
-            best_mse_cl: mse.iter().copied().fold(f64::INFINITY, f64::min),
-            seconds: clock.elapsed().as_secs_f64(),
-        };
+        let row = run_point(data, &point, &|e| on_event(&point, e))?;
         let mut f = std::fs::OpenOptions::new()
             .create(true)
             .append(true)
@@ -218,6 +191,40 @@ pub fn run(
         rows.push(row);
     }
     Ok(rows)
+}
+
+/// Train grid point `point` (its restarts in parallel) and summarise it.
+pub fn run_point(
+    data: &TrainingData,
+    point: &ProcedureOptions,
+    on_event: &(dyn Fn(&Event) + Sync),
+) -> Result<SearchRow, SearchError> {
+    let clock = Instant::now();
+    let trained = procedure::run(data, point, on_event).map_err(|source| SearchError::Point {
+        hidden: point.hidden,
+        n_u: point.n_u,
+        n_y: point.n_y,
+        source,
+    })?;
+    let nmae: Vec<f64> = trained.restarts.iter().map(|r| r.nmae_test_cl).collect();
+    let mse: Vec<f64> = trained.restarts.iter().map(|r| r.mse_test_cl).collect();
+    Ok(SearchRow {
+        hidden: point.hidden,
+        n_u: point.n_u,
+        n_y: point.n_y,
+        activation: point.activation,
+        algorithm: point.algorithm,
+        restarts: point.restarts,
+        epochs_ol: point.epochs_ol,
+        epochs_cl: point.epochs_cl,
+        seed: point.seed,
+        parameters: trained.model.net.arch.n_params(),
+        median_nmae_cl: median(nmae.clone()),
+        best_nmae_cl: nmae.iter().copied().fold(f64::INFINITY, f64::min),
+        median_mse_cl: median(mse.clone()),
+        best_mse_cl: mse.iter().copied().fold(f64::INFINITY, f64::min),
+        seconds: clock.elapsed().as_secs_f64(),
+    })
 }
 
 /// Markdown: one pivot table per (N, activation, algorithm) of the median
