@@ -56,12 +56,11 @@ MAX_RETRIES = 3
 LOCAL_OBJECT_STORE_BYTES = 256 * 1024 * 1024
 
 
-class TaskKilled(RuntimeError):
-    """The wishbone process of a task died from a signal: retry it."""
-
-
-class TaskFailed(RuntimeError):
-    """The wishbone process of a task exited with an error: do not retry."""
+# A task's wishbone process that died from a signal raises this (retried);
+# one that exited with an error raises RuntimeError (not retried: it would
+# fail again). Built-in types, because Ray Client unpickles the retry list
+# on the server, which cannot import this script's classes.
+TaskKilled = ChildProcessError
 
 
 @dataclass(frozen=True)
@@ -138,7 +137,7 @@ def run_task(
         if proc.returncode < 0:
             raise TaskKilled(f"task {name}: wishbone killed by signal {-proc.returncode}")
         if proc.returncode != 0:
-            raise TaskFailed(
+            raise RuntimeError(
                 f"task {name}: `{' '.join(cmd)}` exited with {proc.returncode}:\n{proc.stderr}"
             )
         return (w / name).read_bytes()
@@ -146,7 +145,9 @@ def run_task(
 
 def connect(address: str) -> None:
     if address == "ray":
+        # "local": a new cluster even where `ray start` runs one already.
         ray.init(
+            address="local",
             num_cpus=os.cpu_count(),
             include_dashboard=False,
             object_store_memory=LOCAL_OBJECT_STORE_BYTES,
@@ -201,6 +202,8 @@ def drive(command: list[str], results: Path, task_cpus: int) -> int:
                     result = ray.get(ref)
                 except ray.exceptions.RayTaskError as e:
                     sys.exit(f"wishbone_ray: {e.cause if e.cause is not None else e}")
+                except ray.exceptions.RayError as e:
+                    sys.exit(f"wishbone_ray: task {name} lost after {MAX_RETRIES} retries: {e}")
                 write_atomic(results / name, result)
                 tasks_run += 1
 

@@ -14,17 +14,21 @@ cargo test --workspace --release
 echo "== checked-in modelDescription/ and README tables against the models"
 cargo run --release -q -p fmu-build -- --check
 
-echo "== Python venv (.venv) with tests/fmpy/requirements.txt"
+echo "== Python venv (.venv) with tests/fmpy/requirements.txt and ray/requirements.txt"
 PYTHON="${PYTHON:-python3}"
 if [ ! -x .venv/bin/python ]; then
     "$PYTHON" -m venv .venv
 fi
-stamp=.venv/.requirements.sha256
-want="$(sha256sum tests/fmpy/requirements.txt | cut -d' ' -f1)"
-if [ "$(cat "$stamp" 2>/dev/null || true)" != "$want" ]; then
-    .venv/bin/python -m pip install --quiet --disable-pip-version-check -r tests/fmpy/requirements.txt
-    echo "$want" > "$stamp"
-fi
+# Each pinned file once per content (stamp); tests/ray needs Ray
+# (ray/requirements.txt, for `train --cluster` / `search --cluster`).
+for req in tests/fmpy/requirements.txt ray/requirements.txt; do
+    stamp=".venv/.requirements-$(echo "$req" | tr / _).sha256"
+    want="$(sha256sum "$req" | cut -d' ' -f1)"
+    if [ "$(cat "$stamp" 2>/dev/null || true)" != "$want" ]; then
+        .venv/bin/python -m pip install --quiet --disable-pip-version-check -r "$req"
+        echo "$want" > "$stamp"
+    fi
+done
 
 echo "== fmi-sim, the second FMI importer (crates.io), into target/tools/"
 # Built once per machine (about 10 min of CPU); its fmi-sys runs bindgen,
@@ -76,3 +80,7 @@ bash tests/cross/run.sh
 echo "== pytest tests/fmpy"
 # The fixture FMU is always there, so pytest never collects nothing (exit 5).
 .venv/bin/python -m pytest tests/fmpy -q -p no:cacheprovider
+
+echo "== pytest tests/ray: train and search --cluster on a local Ray cluster against in-process"
+# Offline: no dashboard, no usage stats; about 1.5 min on two cores.
+RAY_USAGE_STATS_ENABLED=0 .venv/bin/python -m pytest tests/ray -q -p no:cacheprovider

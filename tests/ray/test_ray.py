@@ -75,7 +75,7 @@ def on_cluster(address: str, *args: str | Path) -> int:
 
 @pytest.fixture(scope="module")
 def address():
-    ray.init(num_cpus=os.cpu_count(), include_dashboard=False,
+    ray.init(address="local", num_cpus=os.cpu_count(), include_dashboard=False,
              object_store_memory=128 * 1024 * 1024, log_to_driver=False)
     try:
         yield ray.get_runtime_context().gcs_address
