@@ -9,7 +9,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use serde::{Deserialize, Serialize};
+use serde::{Deserialize, Deserializer, Serialize};
 
 use super::network::Activation;
 use super::procedure::{self, Event, ProcedureError, ProcedureOptions, TrainingData};
@@ -64,11 +64,22 @@ pub struct SearchRow {
     pub epochs_cl: usize,
     pub seed: u64,
     pub parameters: usize,
+    #[serde(deserialize_with = "null_as_inf")]
     pub median_nmae_cl: f64,
+    #[serde(deserialize_with = "null_as_inf")]
     pub best_nmae_cl: f64,
+    #[serde(deserialize_with = "null_as_inf")]
     pub median_mse_cl: f64,
+    #[serde(deserialize_with = "null_as_inf")]
     pub best_mse_cl: f64,
     pub seconds: f64,
+}
+
+/// serde_json writes a non-finite `f64` as `null`; a point whose restarts
+/// mostly diverged has an infinite median (diverged errors are +inf), and
+/// the cache must read it back, or the next run could not resume.
+fn null_as_inf<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+    Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::INFINITY))
 }
 
 impl SearchRow {
@@ -300,4 +311,33 @@ pub fn markdown(rows: &[SearchRow]) -> String {
         );
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_diverged_point_reads_back_from_the_cache() {
+        let row = SearchRow {
+            hidden: 10,
+            n_u: 6,
+            n_y: 6,
+            activation: Activation::Tansig,
+            algorithm: Algorithm::Trainlm,
+            restarts: 3,
+            epochs_ol: 1,
+            epochs_cl: 1,
+            seed: 1,
+            parameters: 500,
+            median_nmae_cl: f64::INFINITY,
+            best_nmae_cl: 0.5,
+            median_mse_cl: f64::INFINITY,
+            best_mse_cl: 0.1,
+            seconds: 1.0,
+        };
+        let line = serde_json::to_string(&row).unwrap();
+        assert!(line.contains("\"median_nmae_cl\":null"), "{line}");
+        assert_eq!(serde_json::from_str::<SearchRow>(&line).unwrap(), row);
+    }
 }
