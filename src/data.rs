@@ -243,6 +243,13 @@ pub fn write_csv(path: &Path, header: &[&str], columns: &[&[f64]]) -> Result<(),
     out.flush().map_err(io)
 }
 
+/// [`write_csv`] of a whole [`Table`] (e.g. one from `crate::import`).
+pub fn write_table(path: &Path, table: &Table) -> Result<(), DataError> {
+    let header: Vec<&str> = table.header.iter().map(String::as_str).collect();
+    let columns: Vec<&[f64]> = table.columns.iter().map(Vec::as_slice).collect();
+    write_csv(path, &header, &columns)
+}
+
 /// Shortest round-trip form: positional for ordinary magnitudes, scientific
 /// for very small or large ones (`1.6889e-16`, not 16 zeros and digits).
 fn write_number(line: &mut String, x: f64) {

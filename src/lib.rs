@@ -8,11 +8,14 @@
 //! - [`narx`]: the NARX network and its trainer (narxnet / trainbr / trainlm).
 //! - [`fmi`]: the generic FMI 2.0 layer both FMUs stand on.
 //! - [`data`]: the 1 kHz CSV files that connect the stages.
+//! - [`import`]: training data from elsewhere (an ADAMS export, a rig)
+//!   through a mapping file into that layout.
 
 pub mod data;
 pub mod excitation;
 pub mod fmi;
 pub mod generalization;
+pub mod import;
 pub mod interface;
 pub mod maneuvers;
 pub mod narx;

@@ -33,6 +33,8 @@ enum Command {
     Envelope(cli::envelope::Args),
     /// Generate the generalization suite: independent hub loads the trainer never sees
     Generalization(cli::generalization::Args),
+    /// The user's CSV pair through a mapping file -> `<out>.csv` and `<out>.targets.csv`.
+    Import(cli::import::Args),
     /// Hyperparameter grid search over N, n_u, n_y, activation, algorithm.
     Search(cli::search::SearchArgs),
 }
@@ -44,6 +46,7 @@ fn main() -> anyhow::Result<()> {
         Command::Maneuvers(args) => cli::maneuvers::run(args),
         Command::Generalization(args) => cli::generalization::run(args),
         Command::Search(args) => cli::search::run(args),
+        Command::Import(args) => cli::import::run(args),
         Command::Excitation(args) => cli::excitation::run(args),
         Command::Coverage(args) => cli::coverage::run(args),
         Command::Envelope(args) => cli::envelope::run(args),

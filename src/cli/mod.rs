@@ -4,6 +4,7 @@ pub mod coverage;
 pub mod envelope;
 pub mod excitation;
 pub mod generalization;
+pub mod import;
 pub mod maneuvers;
 pub mod reference;
 pub mod search;
@@ -13,10 +14,13 @@ use std::path::PathBuf;
 
 use anyhow::Context;
 use clap::Args;
-use wishbone::narx::{dataset, procedure::TrainingData};
+use wishbone::import::{import, ColumnMap};
+use wishbone::narx::dataset::{self, Pair};
+use wishbone::narx::procedure::TrainingData;
 
-/// The arguments `train` and `search` share: which training signals, and
-/// the worker-thread count (results do not depend on it).
+/// The arguments `train` and `search` share: which training signals (our
+/// files, or the user's through a mapping file), and the worker-thread
+/// count (results do not depend on it).
 #[derive(Args, Debug, Clone)]
 pub struct DataArgs {
     /// Directory with `<name>.csv` and `<name>.targets.csv`.
@@ -29,6 +33,16 @@ pub struct DataArgs {
     /// Maneuver names to train on, comma separated.
     #[arg(long, default_value = "racetrack", value_delimiter = ',')]
     pub files: Vec<String>,
+    /// Mapping file (README, "Your own data"): train on `--inputs` and
+    /// `--targets` read through it instead of `--data` and `--files`.
+    #[arg(long, requires_all = ["inputs", "targets"], conflicts_with_all = ["data", "files"])]
+    pub map: Option<PathBuf>,
+    /// With `--map`: the user's input CSVs, comma separated.
+    #[arg(long, requires = "map", value_delimiter = ',')]
+    pub inputs: Vec<PathBuf>,
+    /// With `--map`: the user's target CSVs, in the order of `--inputs`.
+    #[arg(long, requires = "map", value_delimiter = ',')]
+    pub targets: Vec<PathBuf>,
     /// Add the steering-rack travel as a seventh input.
     #[arg(long = "with-s-rack")]
     pub with_s_rack: bool,
@@ -39,7 +53,7 @@ pub struct DataArgs {
 
 impl DataArgs {
     /// Set up the thread pool and load the training signals. Returns the
-    /// data and the files read.
+    /// data and the files read (with `--map`: the map, then each pair).
     pub fn load(&self) -> anyhow::Result<(TrainingData, Vec<PathBuf>)> {
         if let Some(n) = self.threads {
             rayon::ThreadPoolBuilder::new()
@@ -49,7 +63,35 @@ impl DataArgs {
         }
         let inputs = dataset::input_columns(self.with_s_rack);
         let outputs = dataset::output_columns(&self.output);
-        dataset::load(&self.data, &self.files, &inputs, &outputs)
-            .with_context(|| format!("loading training data from {}", self.data.display()))
+        let Some(map_path) = &self.map else {
+            return dataset::load(&self.data, &self.files, &inputs, &outputs)
+                .with_context(|| format!("loading training data from {}", self.data.display()));
+        };
+        let map = ColumnMap::load(map_path)?;
+        if self.with_s_rack && !map.inputs.columns.contains_key("s_rack") {
+            anyhow::bail!(
+                "--with-s-rack: {} maps no `s_rack` column",
+                map_path.display()
+            );
+        }
+        if self.inputs.len() != self.targets.len() {
+            anyhow::bail!(
+                "{} --inputs but {} --targets: give one targets file per inputs file",
+                self.inputs.len(),
+                self.targets.len()
+            );
+        }
+        let mut pairs = Vec::new();
+        let mut files = vec![map_path.clone()];
+        for (up, tp) in self.inputs.iter().zip(&self.targets) {
+            let (ut, tt) = import(&map, up, tp)?;
+            pairs.push(Pair {
+                inputs: (up.clone(), ut),
+                targets: (tp.clone(), tt),
+            });
+            files.extend([up.clone(), tp.clone()]);
+        }
+        let data = dataset::stack(&pairs, &inputs, &outputs).context("loading training data")?;
+        Ok((data, files))
     }
 }

@@ -3,7 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::data::{read_csv, read_csv_any, DataError, MANEUVER_HEADER};
+use crate::data::{read_csv, read_csv_any, DataError, Table, MANEUVER_HEADER};
 use crate::physics::outputs::OUTPUT_NAMES;
 
 use super::procedure::TrainingData;
@@ -64,7 +64,40 @@ pub fn load(
     inputs: &[String],
     outputs: &[String],
 ) -> Result<(TrainingData, Vec<PathBuf>), DatasetError> {
-    if files.is_empty() {
+    let mut pairs = Vec::new();
+    for name in files {
+        let up = dir.join(format!("{name}.csv"));
+        let tp = dir.join(format!("{name}.targets.csv"));
+        let ut = read_csv(&up, &MANEUVER_HEADER)?;
+        let tt = read_csv_any(&tp)?;
+        pairs.push(Pair {
+            inputs: (up, ut),
+            targets: (tp, tt),
+        });
+    }
+    let data = stack(&pairs, inputs, outputs)?;
+    let read = pairs
+        .into_iter()
+        .flat_map(|p| [p.inputs.0, p.targets.0])
+        .collect();
+    Ok((data, read))
+}
+
+/// One maneuver's inputs and targets tables, each with the file it came
+/// from (for error messages).
+pub struct Pair {
+    pub inputs: (PathBuf, Table),
+    pub targets: (PathBuf, Table),
+}
+
+/// The training signals of `pairs`, stacked in time as [`load`] does: for
+/// tables read from our files or imported (`crate::import`).
+pub fn stack(
+    pairs: &[Pair],
+    inputs: &[String],
+    outputs: &[String],
+) -> Result<TrainingData, DatasetError> {
+    if pairs.is_empty() {
         return Err(DatasetError::NoFiles);
     }
     let mut data = TrainingData {
@@ -73,39 +106,36 @@ pub fn load(
         u: Vec::new(),
         y: Vec::new(),
     };
-    let mut read = Vec::new();
-    for name in files {
-        let up = dir.join(format!("{name}.csv"));
-        let tp = dir.join(format!("{name}.targets.csv"));
-        let ut = read_csv(&up, &MANEUVER_HEADER)?;
-        let tt = read_csv_any(&tp)?;
+    for Pair {
+        inputs: (up, ut),
+        targets: (tp, tt),
+    } in pairs
+    {
         if ut.len() != tt.len() {
             return Err(DatasetError::Length {
-                inputs: up,
+                inputs: up.clone(),
                 n_inputs: ut.len(),
-                targets: tp,
+                targets: tp.clone(),
                 n_targets: tt.len(),
             });
         }
-        let pick = |table: &crate::data::Table,
-                    path: &Path,
-                    names: &[String]|
-         -> Result<Vec<Vec<f64>>, DatasetError> {
-            names
-                .iter()
-                .map(|n| {
-                    table.column(n).map(<[f64]>::to_vec).ok_or_else(|| {
-                        DatasetError::MissingColumn {
-                            path: path.to_path_buf(),
-                            column: n.clone(),
-                            available: table.header.join(","),
-                        }
+        let pick =
+            |table: &Table, path: &Path, names: &[String]| -> Result<Vec<Vec<f64>>, DatasetError> {
+                names
+                    .iter()
+                    .map(|n| {
+                        table.column(n).map(<[f64]>::to_vec).ok_or_else(|| {
+                            DatasetError::MissingColumn {
+                                path: path.to_path_buf(),
+                                column: n.clone(),
+                                available: table.header.join(","),
+                            }
+                        })
                     })
-                })
-                .collect()
-        };
-        let uc = pick(&ut, &up, inputs)?;
-        let yc = pick(&tt, &tp, outputs)?;
+                    .collect()
+            };
+        let uc = pick(ut, up, inputs)?;
+        let yc = pick(tt, tp, outputs)?;
         // Targets row k is the physics FMU's output at t_k after k
         // Co-Simulation steps (`physics::reference`), so the inputs of row k
         // drive the step whose result is targets row k + 1: the network maps
@@ -115,8 +145,6 @@ pub fn load(
             data.u.extend(uc.iter().map(|c| c[k]));
             data.y.extend(yc.iter().map(|c| c[k + 1]));
         }
-        read.push(up);
-        read.push(tp);
     }
-    Ok((data, read))
+    Ok(data)
 }
