@@ -128,9 +128,15 @@ pub fn run_task(args: TaskArgs) -> anyhow::Result<()> {
         .with_context(|| format!("reading {}", args.spec.display()))?;
     let spec: TaskSpec = serde_json::from_str(&text)
         .with_context(|| format!("{}: not a task spec", args.spec.display()))?;
+    // The driver ships every data file (with `--map`: the map and the
+    // user's CSVs too) into one directory, by file name.
+    let shipped = |p: &PathBuf| args.data.join(p.file_name().unwrap_or(p.as_os_str()));
     let local = |d: &super::DataArgs| super::DataArgs {
         data: args.data.clone(),
         threads: Some(args.threads),
+        map: d.map.as_ref().map(shipped),
+        inputs: d.inputs.iter().map(shipped).collect(),
+        targets: d.targets.iter().map(shipped).collect(),
         ..d.clone()
     };
     match spec {
