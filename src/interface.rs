@@ -87,6 +87,87 @@ pub const HUB_INPUT_NAMES: [&str; 7] = [
     "F_wc_x", "F_wc_y", "F_wc_z", "M_wc_x", "M_wc_y", "M_wc_z", "s_rack",
 ];
 
+/// Which side of the car a corner is on. A suspension file always describes
+/// a left corner (wheel centre at +y); `"side": "right"` makes the model the
+/// mirror image of it in the chassis x-z plane.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Side {
+    #[default]
+    Left,
+    Right,
+}
+
+/// How each input changes between a left corner and its mirror image, in
+/// [`HUB_INPUT_NAMES`] order: the single source of truth for both FMUs and
+/// their tests. A reflection y -> -y keeps the x and z components of a polar
+/// vector (force) and flips y; an axial vector (torque) keeps y and flips x
+/// and z. Frame C of a right corner is the chassis axes at design (x
+/// forward, y left, z up) like the left one's, and it turns with the mirrored
+/// carrier (R_right = S R_left S, S = diag(1, -1, 1)), so the rules apply to
+/// the frame-C components unchanged. `s_rack` is a displacement along y:
+/// the rack of a right corner moving to +y (inboard) mirrors the left rack
+/// moving to -y (inboard), so it flips.
+pub const MIRROR_INPUTS: [(&str, f64); 7] = [
+    ("F_wc_x", 1.0),
+    ("F_wc_y", -1.0),
+    ("F_wc_z", 1.0),
+    ("M_wc_x", -1.0),
+    ("M_wc_y", 1.0),
+    ("M_wc_z", -1.0),
+    ("s_rack", -1.0),
+];
+
+/// How each output changes under the mirror, in output value-reference
+/// order (a_wc_x .. camber, the same in both FMUs). a_wc, F_lcas, v_wc and
+/// r_wc are polar vectors in the chassis frame: y flips. q_lca is measured
+/// bump-positive on either side (the LCA axis points forward on the left and
+/// rearward on the right), l_sd is a length: both stay. Toe-in (front of the
+/// wheel inboard) and camber (top of the wheel inboard negative) are defined
+/// against the corner's own outboard direction, so they are the same
+/// physical quantity on both sides and stay: the right spin axis is S times
+/// the left one, and toe = atan2(a_x, side a_y), camber = -asin(a_z) do not
+/// change (`physics::kinematics`).
+pub const MIRROR_OUTPUTS: [(&str, f64); 16] = [
+    ("a_wc_x", 1.0),
+    ("a_wc_y", -1.0),
+    ("a_wc_z", 1.0),
+    ("F_lcas_x", 1.0),
+    ("F_lcas_y", -1.0),
+    ("F_lcas_z", 1.0),
+    ("v_wc_x", 1.0),
+    ("v_wc_y", -1.0),
+    ("v_wc_z", 1.0),
+    ("r_wc_x", 1.0),
+    ("r_wc_y", -1.0),
+    ("r_wc_z", 1.0),
+    ("q_lca", 1.0),
+    ("l_sd", 1.0),
+    ("toe", 1.0),
+    ("camber", 1.0),
+];
+
+impl Side {
+    /// The inputs of this corner as the left corner sees them (and back:
+    /// the mirror is its own inverse). Exact: a sign change.
+    pub fn to_left_inputs(self, inputs: &[f64; 7]) -> [f64; 7] {
+        std::array::from_fn(|i| self.sign(MIRROR_INPUTS[i].1) * inputs[i])
+    }
+
+    /// Output `i` (in [`MIRROR_OUTPUTS`] order) of the left corner as this
+    /// corner reports it. Exact: a sign change.
+    pub fn from_left_output(self, i: usize, value: f64) -> f64 {
+        self.sign(MIRROR_OUTPUTS[i].1) * value
+    }
+
+    fn sign(self, mirrored: f64) -> f64 {
+        match self {
+            Side::Left => 1.0,
+            Side::Right => mirrored,
+        }
+    }
+}
+
 const fn unit(name: &'static str, kg: i32, m: i32, s: i32, rad: i32) -> Unit {
     Unit {
         name,
@@ -117,5 +198,26 @@ mod tests {
             assert_eq!(v.name, name);
         }
         assert_eq!(&crate::data::MANEUVER_HEADER[1..], &HUB_INPUT_NAMES);
+    }
+
+    #[test]
+    fn mirror_tables_follow_the_variable_order() {
+        for ((name, _), input) in MIRROR_INPUTS.iter().zip(HUB_INPUT_NAMES) {
+            assert_eq!(*name, input);
+        }
+        for ((name, _), output) in MIRROR_OUTPUTS
+            .iter()
+            .zip(crate::physics::outputs::OUTPUT_NAMES)
+        {
+            assert_eq!(*name, output);
+        }
+        let u = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0];
+        assert_eq!(Side::Left.to_left_inputs(&u), u);
+        assert_eq!(
+            Side::Right.to_left_inputs(&u),
+            [1.0, -2.0, 3.0, -4.0, 5.0, -6.0, -7.0]
+        );
+        assert_eq!(Side::Right.from_left_output(10, 0.6061), -0.6061);
+        assert_eq!(Side::Right.from_left_output(14, 0.01), 0.01);
     }
 }

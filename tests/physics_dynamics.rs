@@ -5,6 +5,7 @@
 use std::f64::consts::PI;
 
 use nalgebra::Vector3;
+use wishbone::interface::Side;
 use wishbone::physics::dynamics::{energy, evaluate, Inputs, LoadFrame, SpringDamper, State};
 use wishbone::physics::integrator::{self, rk4, STEP};
 use wishbone::physics::outputs::Outputs;
@@ -278,11 +279,17 @@ fn mirrored_suspension_gives_mirrored_outputs() {
     let left = Suspension::default_front_left();
     let right = left.mirrored_in_y().unwrap();
     let sd = SpringDamper::of(&left);
-    let mirror = |u: &Inputs| Inputs {
-        force: Vector3::new(u.force.x, -u.force.y, u.force.z),
-        moment: Vector3::new(-u.moment.x, u.moment.y, -u.moment.z),
-        frame: u.frame,
-        s_rack: -u.s_rack,
+    // The sign table both FMUs use (`interface::MIRROR_INPUTS`).
+    let mirror = |u: &Inputs| {
+        let m = Side::Right.to_left_inputs(&[
+            u.force.x, u.force.y, u.force.z, u.moment.x, u.moment.y, u.moment.z, u.s_rack,
+        ]);
+        Inputs {
+            force: Vector3::new(m[0], m[1], m[2]),
+            moment: Vector3::new(m[3], m[4], m[5]),
+            frame: u.frame,
+            s_rack: m[6],
+        }
     };
     let u0 = maneuver(0.0);
     let start = |susp: &Suspension, u: &Inputs| State {
@@ -291,10 +298,6 @@ fn mirrored_suspension_gives_mirrored_outputs() {
         ..Default::default()
     };
     let (mut xl, mut xr) = (start(&left, &u0), start(&right, &mirror(&u0)));
-    // y components flip; x, z, angles and lengths stay.
-    let sign = [
-        1.0, -1.0, 1.0, 1.0, -1.0, 1.0, 1.0, -1.0, 1.0, 1.0, -1.0, 1.0, 1.0, 1.0, 1.0, 1.0,
-    ];
     for k in 0..2000 {
         let u = maneuver(k as f64 * STEP);
         let um = mirror(&u);
@@ -303,7 +306,7 @@ fn mirrored_suspension_gives_mirrored_outputs() {
         for i in 0..16 {
             let scale = 1.0 + ol[i].abs();
             assert!(
-                (ol[i] - sign[i] * or[i]).abs() < 1e-9 * scale,
+                (Side::Right.from_left_output(i, ol[i]) - or[i]).abs() < 1e-9 * scale,
                 "output {i} at {k} ms: {} vs {}",
                 ol[i],
                 or[i]

@@ -34,6 +34,14 @@
 //!   networks saw in training or the inputs together fall into a cell of
 //!   the 7-D input grid the training data never visited (`narx::novelty`);
 //!   each excursion logs one advisory.
+//! - A right corner (`"side": "right"` in `resources/suspension.json`) runs
+//!   the left corner's networks on the mirror image of its inputs and
+//!   reports the mirror image of their outputs (`interface::MIRROR_INPUTS`,
+//!   `MIRROR_OUTPUTS`): everything inside the instance, the networks, the
+//!   kinematics of the left geometry, the rack and the envelope, is the
+//!   left corner's, so a right instance on mirrored inputs is the left one
+//!   mirrored to the bit. A corner with `"steered": false` sees `s_rack` = 0
+//!   whatever it is given.
 
 use std::path::Path;
 use std::sync::Arc;
@@ -46,7 +54,7 @@ use crate::fmi::model::{
     concat, Causality, Initial, Kind, Model, ModelError, Resource, Unit, VarType, Variability,
     Variable, Warning,
 };
-use crate::interface::{HUB_INPUTS, HUB_INPUT_NAMES, HUB_INPUT_STARTS, SHARED_UNITS};
+use crate::interface::{Side, HUB_INPUTS, HUB_INPUT_NAMES, HUB_INPUT_STARTS, SHARED_UNITS};
 use crate::physics::Suspension;
 
 /// The networks, in the order of [`NarxFmu::nets`].
@@ -208,12 +216,12 @@ impl Net {
         }
     }
 
-    /// The first input outside the training range, as (FMU input index, value).
-    fn excursion(&self, inputs: &[f64; N_INPUTS]) -> Option<(usize, f64)> {
+    /// The FMU input index of the first input outside the training range.
+    fn excursion(&self, inputs: &[f64; N_INPUTS]) -> Option<usize> {
         (0..self.n_inputs)
             .map(|j| (self.input_index[j], j))
             .find(|&(i, j)| !(self.min[j]..=self.max[j]).contains(&inputs[i]))
-            .map(|(i, _)| (i, inputs[i]))
+            .map(|(i, _)| i)
     }
 }
 
@@ -227,10 +235,15 @@ pub struct NarxFmu {
     /// Which combinations of inputs the training data visited (shared:
     /// FMU states clone the instance, and the grid is 256 KiB).
     cells: Arc<InputCells>,
-    /// F_wc [N], M_wc [N m] in frame C, s_rack [m].
+    /// The corner the instance reports; inside it is the left one.
+    side: Side,
+    /// False: `s_rack` is ignored (a toe link fixed to the chassis).
+    steered: bool,
+    /// F_wc [N], M_wc [N m] in frame C, s_rack [m], as set (this side's).
     inputs: [f64; N_INPUTS],
     /// a_wc [m/s2], F_lcas [N], v_wc [m/s], r_wc [m], q_lca [rad], l_sd
-    /// [m], toe and camber [rad], in value-reference order.
+    /// [m], toe and camber [rad], in value-reference order, of the left
+    /// corner (`get_real` mirrors them for a right one).
     outputs: [f64; N_OUTPUTS],
     in_envelope: bool,
     /// An excursion began at the last step and is not yet logged.
@@ -253,13 +266,21 @@ impl NarxFmu {
             Net::load(resources, &NETWORKS[0])?,
             Net::load(resources, &NETWORKS[1])?,
         ];
-        let susp = Suspension::from_file(&resources.join(SUSPENSION_FILE))
+        let file = Suspension::from_file(&resources.join(SUSPENSION_FILE))
+            .map_err(|e| ModelError::Resource(e.to_string()))?;
+        let side = file.side;
+        // The kinematics of the file's own (left) corner: the outputs are
+        // mirrored afterwards, exactly.
+        let susp = file
+            .on_side(Side::Left)
             .map_err(|e| ModelError::Resource(e.to_string()))?;
         let cells = InputCells::load(&resources.join(ENVELOPE_FILE))
             .map(Arc::new)
             .map_err(ModelError::Resource)?;
         Ok(NarxFmu {
             nets,
+            side,
+            steered: susp.steered,
             pose: PoseMap::new(susp),
             cells,
             inputs: HUB_INPUT_STARTS,
@@ -269,17 +290,27 @@ impl NarxFmu {
         })
     }
 
+    /// The inputs as the left corner inside sees them: mirrored for a right
+    /// corner, `s_rack` zeroed for one that is not steered.
+    fn left_inputs(&self) -> [f64; N_INPUTS] {
+        let mut u = self.side.to_left_inputs(&self.inputs);
+        if !self.steered {
+            u[N_INPUTS - 1] = 0.0;
+        }
+        u
+    }
+
     /// F_lcas, v_wc, r_wc, l_sd, toe and camber from the q_lca network's
     /// output, its rate and the rack state, and a_wc from the a_wc
     /// network's output projected onto the mechanism's accelerations; the
     /// angle then joins the history for the next sample's rate.
-    fn update_pose(&mut self) -> Result<(), ModelError> {
+    fn update_pose(&mut self, s_rack: f64) -> Result<(), ModelError> {
         let slot = |vr: u32| (vr - VR_A_WC) as usize;
         let q = self.outputs[slot(VR_Q_LCA)];
         let a_net = [self.outputs[0], self.outputs[1], self.outputs[2]];
         let y = self
             .pose
-            .outputs(q, a_net, self.inputs[N_INPUTS - 1])
+            .outputs(q, a_net, s_rack)
             .map_err(|e| ModelError::Step(format!("pose from q_lca = {q} rad: {}", e.0)))?;
         self.outputs[slot(VR_A_WC)..slot(VR_A_WC) + 3].copy_from_slice(&y.a_wc);
         self.outputs[slot(VR_F_LCAS)..slot(VR_F_LCAS) + 3].copy_from_slice(&y.f_lcas);
@@ -290,17 +321,17 @@ impl NarxFmu {
         Ok(())
     }
 
-    /// `in_envelope`: every input within its training range and the
-    /// combination in a grid cell the training data visited; one advisory
-    /// per excursion.
-    fn update_envelope(&mut self) {
-        let excursion = self.nets.iter().find_map(|n| n.excursion(&self.inputs));
+    /// `in_envelope`: every input `u` (the left corner's) within its
+    /// training range and the combination in a grid cell the training data
+    /// visited; one advisory per excursion, with the values as set.
+    fn update_envelope(&mut self, u: &[f64; N_INPUTS]) {
+        let excursion = self.nets.iter().find_map(|n| n.excursion(u));
         let warning = match excursion {
-            Some((i, value)) => Some(Warning::OutsideEnvelope {
+            Some(i) => Some(Warning::OutsideEnvelope {
                 name: HUB_INPUT_NAMES[i],
-                value,
+                value: self.inputs[i],
             }),
-            None if !self.cells.contains(&self.inputs) => Some(Warning::NovelCombination {
+            None if !self.cells.contains(u) => Some(Warning::NovelCombination {
                 names: &HUB_INPUT_NAMES,
                 values: self.inputs,
             }),
@@ -379,7 +410,7 @@ impl Model for NarxFmu {
         } else {
             self.outputs
                 .get(i - N_INPUTS)
-                .copied()
+                .map(|&y| self.side.from_left_output(i - N_INPUTS, y))
                 .ok_or(ModelError::UnknownVr(vr))
         }
     }
@@ -392,7 +423,7 @@ impl Model for NarxFmu {
     }
 
     fn initialize(&mut self) -> Result<(), ModelError> {
-        let inputs = self.inputs;
+        let inputs = self.left_inputs();
         for net in &mut self.nets {
             net.gather(&inputs);
             net.closed_loop
@@ -409,13 +440,13 @@ impl Model for NarxFmu {
             self.outputs[(VR_Q_LCA - VR_A_WC) as usize],
             inputs[N_INPUTS - 1],
         );
-        self.update_pose()?;
-        self.update_envelope();
+        self.update_pose(inputs[N_INPUTS - 1])?;
+        self.update_envelope(&inputs);
         Ok(())
     }
 
     fn step(&mut self, _dt: f64) -> Result<(), ModelError> {
-        let inputs = self.inputs;
+        let inputs = self.left_inputs();
         for net in &mut self.nets {
             net.gather(&inputs);
             let u = &net.u[..net.n_inputs];
@@ -437,8 +468,8 @@ impl Model for NarxFmu {
             )));
         }
         self.pose.step_rack(inputs[N_INPUTS - 1]);
-        self.update_pose()?;
-        self.update_envelope();
+        self.update_pose(inputs[N_INPUTS - 1])?;
+        self.update_envelope(&inputs);
         Ok(())
     }
 

@@ -9,6 +9,13 @@
 //! error. Both start from the static equilibrium for the inputs and
 //! parameters set before `fmi2ExitInitializationMode` (rack at `s_rack`,
 //! at rest): a vehicle model that connects it sees no start-up transient.
+//!
+//! The corner is the one `resources/suspension.json` describes: with
+//! `"side": "right"` the mirror image of its left corner (the same code on
+//! mirrored hardpoints and bodies; the inputs and outputs then relate to the
+//! left corner's as `interface::MIRROR_INPUTS` and `MIRROR_OUTPUTS` say),
+//! with `"steered": false` a corner whose toe link is fixed to the chassis:
+//! `s_rack` is ignored and the rack states stay 0.
 
 use std::cell::Cell;
 use std::path::Path;
@@ -315,7 +322,7 @@ impl PhysicsFmu {
             force: Vector3::new(u[0], u[1], u[2]),
             moment: Vector3::new(u[3], u[4], u[5]),
             frame: LoadFrame::Carrier,
-            s_rack: u[6],
+            s_rack: self.susp.rack_command(u[6]),
         }
     }
 
@@ -492,6 +499,12 @@ impl Model for PhysicsFmu {
             return Err(ModelError::Invalid {
                 name: STATES[i],
                 reason: format!("{} is not finite", x[i]),
+            });
+        }
+        if !self.susp.steered && (x[2] != 0.0 || x[3] != 0.0) {
+            return Err(ModelError::Invalid {
+                name: STATES[if x[2] != 0.0 { 2 } else { 3 }],
+                reason: "this corner is not steered (suspension.json \"steered\": false): the rack states stay 0".into(),
             });
         }
         self.state = State::from_array([x[0], x[1], x[2], x[3]]);

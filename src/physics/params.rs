@@ -7,6 +7,14 @@
 //! fields (serde names them with line and column); [`Suspension::from_params`]
 //! rejects unphysical values and geometry whose loop cannot close at design,
 //! naming the field.
+//!
+//! A file always describes a LEFT corner (wheel centre at +y), steered by a
+//! rack or, with `"steered": false`, a rear corner whose toe link is fixed
+//! to the chassis. `"side": "right"` turns it into the mirror-image corner:
+//! the model is then built on really mirrored hardpoints, centres of mass
+//! and inertia tensors (`Suspension::from_params`), so a right physics model
+//! is the same code on another geometry, not a sign flip of the left one's
+//! outputs. `REAR_LEFT_JSON` is the rear corner of PHYSICS.md Table A2.
 
 use std::path::Path;
 
@@ -15,9 +23,14 @@ use serde::{Deserialize, Serialize};
 
 use super::error::PhysicsError;
 use super::kinematics::{Coms, Geometry};
+pub use crate::interface::Side;
 
 /// The default parameter file (PHYSICS.md Tables A, B, C).
 pub const DEFAULT_JSON: &str = include_str!("suspension.json");
+
+/// The rear-left corner (PHYSICS.md Table A2, not steered; strut, bodies and
+/// spring chosen by the front's rules, see its `description`).
+pub const REAR_LEFT_JSON: &str = include_str!("rear_left.json");
 
 /// Hardpoints at design position, chassis frame (ISO 8855) [m].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -31,7 +44,9 @@ pub struct Hardpoints {
     pub lca_rear_pivot: [f64; 3],
     /// Lower ball joint.
     pub lbj: [f64; 3],
-    /// Rack end; the rack axis is parallel to the chassis y axis.
+    /// Rack end; the rack axis is parallel to the chassis y axis. On a
+    /// corner that is not steered: the toe link's inner point, fixed to the
+    /// chassis (`tie_rod_*` then name the toe link).
     pub tie_rod_inner: [f64; 3],
     pub tie_rod_outer: [f64; 3],
     pub wheel_centre: [f64; 3],
@@ -89,7 +104,9 @@ pub struct Bodies {
     /// Slender rod between its ball joints: only the inertia transverse to
     /// its axis enters (the spin about its own axis is not a coordinate).
     pub tie_rod: Body,
-    pub rack: Rack,
+    /// Present exactly when the corner is steered.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rack: Option<Rack>,
 }
 
 /// Linear coil spring along the strut.
@@ -138,6 +155,16 @@ pub struct RackActuator {
 pub struct Params {
     #[serde(default)]
     pub description: String,
+    /// The corner this model is: the file's (left) corner or its mirror
+    /// image. Optional, default left.
+    #[serde(default)]
+    pub side: Side,
+    /// Whether a rack steers the corner. Optional, default true; false (a
+    /// rear corner): the tie rod is a toe link with its inner point fixed to
+    /// the chassis, there is no `bodies.rack` and no `rack_actuator`, and
+    /// the `s_rack` input is ignored (the rack travel stays 0).
+    #[serde(default = "steered_by_default")]
+    pub steered: bool,
     /// [m/s2] along -z on every body.
     pub gravity: f64,
     pub hardpoints: Hardpoints,
@@ -145,8 +172,19 @@ pub struct Params {
     pub spring: Spring,
     pub damper: Damper,
     pub stops: Stops,
-    pub rack_actuator: RackActuator,
+    /// Present exactly when the corner is steered.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rack_actuator: Option<RackActuator>,
 }
+
+fn steered_by_default() -> bool {
+    true
+}
+
+const LEFT_ONLY: &str =
+    "the file describes a left corner (set \"side\": \"right\" for its mirror image)";
+const NO_RACK: &str = "given for a corner with \"steered\": false, which has no rack \
+    (its toe link is fixed to the chassis): remove it";
 
 /// A body ready for the equations: design CoM and inertia as nalgebra types.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -160,10 +198,15 @@ pub struct RigidBody {
 }
 
 /// A validated suspension: the parameters plus everything derived from them
-/// once (kinematic constants, body data).
+/// once (kinematic constants, body data). `params` is the file as written
+/// (a left corner); `geometry` and the bodies are this corner's, mirrored
+/// when `side` is right.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Suspension {
     pub params: Params,
+    pub side: Side,
+    /// Whether the rack moves (false: toe link fixed, `s_rack` ignored).
+    pub steered: bool,
     pub geometry: Geometry,
     pub carrier: RigidBody,
     pub uca: RigidBody,
@@ -173,12 +216,58 @@ pub struct Suspension {
     /// [kg m2] tie-rod inertia about an axis through its CoM perpendicular
     /// to the rod (mean of the two transverse moments of the tensor).
     pub tie_rod_transverse_inertia: f64,
-    /// [kg]
+    /// [kg] 0 when not steered.
     pub rack_mass: f64,
     /// [m/s2] gravity vector (0, 0, -g).
     pub gravity: Vector3<f64>,
-    /// [rad/s] rack actuator natural frequency.
+    /// [rad/s] rack actuator natural frequency; 0 when not steered, so the
+    /// rack's acceleration is 0 whatever the command and it stays at rest.
     pub rack_omega: f64,
+}
+
+/// A point of the file's left corner on this side.
+fn on_side(side: Side, p: [f64; 3]) -> [f64; 3] {
+    match side {
+        Side::Left => p,
+        Side::Right => [p[0], -p[1], p[2]],
+    }
+}
+
+/// A body of the file's left corner on this side: CoM mirrored, and the
+/// inertia products with one y index (xy, yz) flip (S I S, S = diag(1,-1,1)).
+fn body_on_side(side: Side, b: &Body) -> Body {
+    match side {
+        Side::Left => b.clone(),
+        Side::Right => Body {
+            mass: b.mass,
+            com: on_side(side, b.com),
+            inertia: Inertia {
+                xy: -b.inertia.xy,
+                yz: -b.inertia.yz,
+                ..b.inertia.clone()
+            },
+        },
+    }
+}
+
+impl Hardpoints {
+    /// The file's left-corner hardpoints on this side.
+    fn on_side(&self, side: Side) -> Hardpoints {
+        let m = |p: [f64; 3]| on_side(side, p);
+        Hardpoints {
+            uca_front_pivot: m(self.uca_front_pivot),
+            uca_rear_pivot: m(self.uca_rear_pivot),
+            ubj: m(self.ubj),
+            lca_front_pivot: m(self.lca_front_pivot),
+            lca_rear_pivot: m(self.lca_rear_pivot),
+            lbj: m(self.lbj),
+            tie_rod_inner: m(self.tie_rod_inner),
+            tie_rod_outer: m(self.tie_rod_outer),
+            wheel_centre: m(self.wheel_centre),
+            strut_lca_mount: m(self.strut_lca_mount),
+            strut_chassis_mount: m(self.strut_chassis_mount),
+        }
+    }
 }
 
 impl Suspension {
@@ -186,6 +275,12 @@ impl Suspension {
     pub fn default_front_left() -> Self {
         Self::from_json(DEFAULT_JSON, "suspension.json (built in)")
             .expect("the built-in suspension.json is valid (tested)")
+    }
+
+    /// The rear-left corner of PHYSICS.md Table A2 (not steered).
+    pub fn default_rear_left() -> Self {
+        Self::from_json(REAR_LEFT_JSON, "rear_left.json (built in)")
+            .expect("the built-in rear_left.json is valid (tested)")
     }
 
     /// Parse and validate; `origin` names the source in messages.
@@ -233,13 +328,50 @@ impl Suspension {
             params.stops.bump_length,
             true,
         )?;
-        finite_in(
-            "rack_actuator.natural_frequency",
-            params.rack_actuator.natural_frequency,
-            0.0,
-            true,
-        )?;
-        finite_in("bodies.rack.mass", params.bodies.rack.mass, 0.0, true)?;
+        let y_wheel = params.hardpoints.wheel_centre[1];
+        if y_wheel <= 0.0 {
+            return Err(invalid(
+                "hardpoints.wheel_centre",
+                format!("y = {y_wheel} must be > 0: {LEFT_ONLY}"),
+            ));
+        }
+        let (rack_mass, rack_omega) =
+            match (params.steered, &params.bodies.rack, &params.rack_actuator) {
+                (true, Some(rack), Some(actuator)) => {
+                    finite_in(
+                        "rack_actuator.natural_frequency",
+                        actuator.natural_frequency,
+                        0.0,
+                        true,
+                    )?;
+                    finite_in("bodies.rack.mass", rack.mass, 0.0, true)?;
+                    (
+                        rack.mass,
+                        2.0 * std::f64::consts::PI * actuator.natural_frequency,
+                    )
+                }
+                (true, None, _) => {
+                    return Err(invalid(
+                        "bodies.rack",
+                        "missing: a steered corner needs its rack's mass".into(),
+                    ))
+                }
+                (true, _, None) => {
+                    return Err(invalid(
+                        "rack_actuator",
+                        "missing: a steered corner needs its rack actuator".into(),
+                    ))
+                }
+                (false, None, None) => (0.0, 0.0),
+                (false, rack, _) => {
+                    let field = if rack.is_some() {
+                        "bodies.rack"
+                    } else {
+                        "rack_actuator"
+                    };
+                    return Err(invalid(field, NO_RACK.into()));
+                }
+            };
 
         let body = |name: &str, b: &Body| -> Result<RigidBody, PhysicsError> {
             finite_in(&format!("bodies.{name}.mass"), b.mass, 0.0, true)?;
@@ -270,10 +402,12 @@ impl Suspension {
                 inertia,
             })
         };
-        let carrier = body("carrier", &params.bodies.carrier)?;
-        let uca = body("uca", &params.bodies.uca)?;
-        let lca = body("lca", &params.bodies.lca)?;
-        let tie_rod = body("tie_rod", &params.bodies.tie_rod)?;
+        let side = params.side;
+        let b = &params.bodies;
+        let carrier = body("carrier", &body_on_side(side, &b.carrier))?;
+        let uca = body("uca", &body_on_side(side, &b.uca))?;
+        let lca = body("lca", &body_on_side(side, &b.lca))?;
+        let tie_rod = body("tie_rod", &body_on_side(side, &b.tie_rod))?;
 
         let coms = Coms {
             carrier: carrier.com,
@@ -281,7 +415,7 @@ impl Suspension {
             lca: lca.com,
             tie_rod: tie_rod.com,
         };
-        let geometry = Geometry::new(&params.hardpoints, &coms)
+        let geometry = Geometry::new(&params.hardpoints.on_side(side), &coms)
             .map_err(|(field, reason)| invalid(field, reason))?;
         let axis = geometry.tie_rod_axis_design();
         let tie_rod_transverse_inertia =
@@ -289,8 +423,10 @@ impl Suspension {
 
         Ok(Suspension {
             gravity: Vector3::new(0.0, 0.0, -params.gravity),
-            rack_omega: 2.0 * std::f64::consts::PI * params.rack_actuator.natural_frequency,
-            rack_mass: params.bodies.rack.mass,
+            rack_omega,
+            rack_mass,
+            side,
+            steered: params.steered,
             params,
             geometry,
             carrier,
@@ -301,34 +437,32 @@ impl Suspension {
         })
     }
 
-    /// The same suspension mirrored in y (a front-right corner): every point
-    /// and CoM gets y -> -y, the inertia products with one y index flip sign.
+    /// The same corner on `side` (the file's parameters with `side` set).
+    pub fn on_side(&self, side: Side) -> Result<Self, PhysicsError> {
+        let params = Params {
+            side,
+            ..self.params.clone()
+        };
+        Suspension::from_params(params, "suspension on the other side")
+    }
+
+    /// The mirror image of this corner in the chassis x-z plane (a left
+    /// corner becomes the right one and back).
     pub fn mirrored_in_y(&self) -> Result<Self, PhysicsError> {
-        let mut p = self.params.clone();
-        let h = &mut p.hardpoints;
-        for pt in [
-            &mut h.uca_front_pivot,
-            &mut h.uca_rear_pivot,
-            &mut h.ubj,
-            &mut h.lca_front_pivot,
-            &mut h.lca_rear_pivot,
-            &mut h.lbj,
-            &mut h.tie_rod_inner,
-            &mut h.tie_rod_outer,
-            &mut h.wheel_centre,
-            &mut h.strut_lca_mount,
-            &mut h.strut_chassis_mount,
-        ] {
-            pt[1] = -pt[1];
+        self.on_side(match self.side {
+            Side::Left => Side::Right,
+            Side::Right => Side::Left,
+        })
+    }
+
+    /// [m] The rack travel this corner is commanded: `s_rack`, or 0 when it
+    /// is not steered (the input is ignored).
+    pub fn rack_command(&self, s_rack: f64) -> f64 {
+        if self.steered {
+            s_rack
+        } else {
+            0.0
         }
-        let b = &mut p.bodies;
-        for body in [&mut b.carrier, &mut b.uca, &mut b.lca, &mut b.tie_rod] {
-            body.com[1] = -body.com[1];
-            body.inertia.xy = -body.inertia.xy;
-            body.inertia.yz = -body.inertia.yz;
-        }
-        p.description = format!("{} (mirrored in y)", p.description);
-        Suspension::from_params(p, "mirrored suspension")
     }
 }
 
@@ -415,6 +549,67 @@ mod tests {
         });
         let e = error_of(&text);
         assert!(e.contains("`hardpoints.lca_front_pivot`"), "{e}");
+    }
+
+    #[test]
+    fn a_right_corner_is_built_on_the_mirrored_left_file() {
+        let left = Suspension::default_front_left();
+        let text = edit(|v| v["side"] = "right".into());
+        let right = Suspension::from_json(&text, "right.json").unwrap();
+        assert_eq!(right.side, Side::Right);
+        assert_eq!(right.params.hardpoints, left.params.hardpoints);
+        let (l, r) = (
+            left.geometry.design_wheel_centre(),
+            right.geometry.design_wheel_centre(),
+        );
+        assert_eq!([r.x, r.y, r.z], [l.x, -l.y, l.z]);
+        assert_eq!(right.carrier.com.y, -left.carrier.com.y);
+        let (il, ir) = (left.carrier.inertia, right.carrier.inertia);
+        assert_eq!(
+            [ir[(0, 1)], ir[(1, 2)], ir[(0, 2)]],
+            [-il[(0, 1)], -il[(1, 2)], il[(0, 2)]]
+        );
+        assert_eq!(right.mirrored_in_y().unwrap(), left);
+        let e = error_of(&edit(|v| v["side"] = "middle".into()));
+        assert!(e.contains("unknown variant `middle`"), "{e}");
+    }
+
+    #[test]
+    fn the_file_describes_a_left_corner() {
+        let text = edit(|v| v["hardpoints"]["wheel_centre"][1] = (-0.6061).into());
+        let e = error_of(&text);
+        assert!(
+            e.contains("`hardpoints.wheel_centre`") && e.contains("\"side\": \"right\""),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn a_rack_exactly_when_steered() {
+        let rear = Suspension::default_rear_left();
+        assert!(!rear.steered && rear.rack_omega == 0.0 && rear.rack_mass == 0.0);
+        assert!(Suspension::default_front_left().steered);
+        let text = edit(|v| v["steered"] = false.into());
+        let e = error_of(&text);
+        assert!(
+            e.contains("`bodies.rack`") && e.contains("remove it"),
+            "{e}"
+        );
+        let text = edit(|v| {
+            v["bodies"].as_object_mut().unwrap().remove("rack");
+        });
+        assert!(error_of(&text).contains("`bodies.rack`"));
+        let text = edit(|v| {
+            v.as_object_mut().unwrap().remove("rack_actuator");
+        });
+        assert!(error_of(&text).contains("`rack_actuator`"));
+        let mut v: serde_json::Value = serde_json::from_str(REAR_LEFT_JSON).unwrap();
+        v["rack_actuator"] = serde_json::json!({ "natural_frequency": 30.0 });
+        let e = error_of(&v.to_string());
+        assert!(
+            e.contains("`rack_actuator`") && e.contains("steered"),
+            "{e}"
+        );
     }
 
     #[test]

@@ -47,7 +47,7 @@ pub fn simulate_with(
         force: [cols[1][k], cols[2][k], cols[3][k]].into(),
         moment: [cols[4][k], cols[5][k], cols[6][k]].into(),
         frame: LoadFrame::Carrier,
-        s_rack: cols[7][k],
+        s_rack: susp.rack_command(cols[7][k]),
     };
     let sd = SpringDamper::of(susp);
     let u0 = inputs(0);
