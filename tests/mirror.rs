@@ -86,7 +86,9 @@ fn the_sign_tables_name_the_variables_of_both_fmus() {
 /// one on numbers of the same magnitude with some signs flipped, so each
 /// evaluation differs by a few ulps; the chassis-fixed suspension is
 /// damped (no error growth), and 8000 RK4 steps leave the difference many
-/// orders below 1e-9 of each output's range over the run.
+/// orders below 1e-9 of each output's range over the run. (On x86_64 it is
+/// 0: IEEE arithmetic is symmetric in sign, and the mirrored model meets
+/// the same magnitudes in the same order.)
 const PHYSICS_TOLERANCE: f64 = 1e-9;
 
 #[test]
@@ -129,12 +131,16 @@ fn right_physics_on_mirrored_loads_is_the_left_mirrored_to_round_off() {
         }
         // Not a sign flip of the same numbers: the geometry really is mirrored.
         assert!(yr[0][10] < -0.6, "r_wc_y {}", yr[0][10]);
-        println!(
-            "{corner}: worst relative deviation {:e} ({}) over {} steps",
-            worst.0,
-            worst.1,
-            loads.len()
-        );
+        match worst {
+            (0.0, _) => println!(
+                "{corner}: bit-identical to the mirrored left corner over {} steps",
+                loads.len()
+            ),
+            (dev, name) => println!(
+                "{corner}: worst relative deviation {dev:e} ({name}) over {} steps",
+                loads.len()
+            ),
+        }
     }
 }
 
