@@ -8,6 +8,7 @@
 //! - [`narx`]: the NARX network and its trainer (narxnet / trainbr / trainlm).
 //! - [`fmi`]: the generic FMI 2.0 layer both FMUs stand on.
 //! - [`data`]: the 1 kHz CSV files that connect the stages.
+//! - [`pipeline`]: stage manifests and training budgets of `wishbone pipeline`.
 
 pub mod data;
 pub mod excitation;
@@ -17,3 +18,4 @@ pub mod interface;
 pub mod maneuvers;
 pub mod narx;
 pub mod physics;
+pub mod pipeline;

@@ -35,6 +35,9 @@ enum Command {
     Generalization(cli::generalization::Args),
     /// Hyperparameter grid search over N, n_u, n_y, activation, algorithm.
     Search(cli::search::SearchArgs),
+    /// From a suspension geometry to both FMUs, the training report and the
+    /// comparison: every stage, each skipped when up to date.
+    Pipeline(cli::pipeline::Args),
 }
 
 fn main() -> anyhow::Result<()> {
@@ -47,5 +50,6 @@ fn main() -> anyhow::Result<()> {
         Command::Excitation(args) => cli::excitation::run(args),
         Command::Coverage(args) => cli::coverage::run(args),
         Command::Envelope(args) => cli::envelope::run(args),
+        Command::Pipeline(args) => cli::pipeline::run(args),
     }
 }

@@ -6,15 +6,9 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
-# Release profile throughout: the tests run the physics, the trainer and
-# the maneuvers on real data sizes, and share their build with fmu-build.
-echo "== cargo test --workspace --release"
-cargo test --workspace --release
-
-echo "== checked-in modelDescription/ and README tables against the models"
-cargo run --release -q -p fmu-build -- --check
-
 echo "== Python venv (.venv) with tests/fmpy/requirements.txt"
+# First: `cargo test` runs `wishbone pipeline`, whose comparison stage
+# runs compare.py with it (tests/pipeline.rs).
 PYTHON="${PYTHON:-python3}"
 if [ ! -x .venv/bin/python ]; then
     "$PYTHON" -m venv .venv
@@ -25,6 +19,14 @@ if [ "$(cat "$stamp" 2>/dev/null || true)" != "$want" ]; then
     .venv/bin/python -m pip install --quiet --disable-pip-version-check -r tests/fmpy/requirements.txt
     echo "$want" > "$stamp"
 fi
+
+# Release profile throughout: the tests run the physics, the trainer and
+# the maneuvers on real data sizes, and share their build with fmu-build.
+echo "== cargo test --workspace --release"
+cargo test --workspace --release
+
+echo "== checked-in modelDescription/ and README tables against the models"
+cargo run --release -q -p fmu-build -- --check
 
 echo "== fmi-sim, the second FMI importer (crates.io), into target/tools/"
 # Built once per machine (about 10 min of CPU); its fmi-sys runs bindgen,

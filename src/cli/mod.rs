@@ -5,6 +5,7 @@ pub mod envelope;
 pub mod excitation;
 pub mod generalization;
 pub mod maneuvers;
+pub mod pipeline;
 pub mod reference;
 pub mod search;
 pub mod train;

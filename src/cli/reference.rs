@@ -16,8 +16,9 @@ pub struct ReferenceArgs {
     /// next to each maneuver].
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// Suspension parameter file [default: the built-in PHYSICS.md suspension].
-    #[arg(long)]
+    /// Suspension parameter file [default: the built-in PHYSICS.md suspension]
+    /// (`--geometry`, as `wishbone pipeline` names it, is the same flag).
+    #[arg(long, visible_alias = "geometry")]
     pub suspension: Option<PathBuf>,
 }
 

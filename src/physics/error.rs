@@ -12,11 +12,15 @@ pub enum PhysicsError {
         path: PathBuf,
         source: std::io::Error,
     },
-    /// The JSON does not parse or a field is missing, unknown or mistyped
-    /// (serde names the field, the line and the column).
-    #[error("{origin}: {source}")]
+    /// The JSON does not parse or a field is missing, unknown or mistyped.
+    /// `field` is the dotted path to the value that failed (`spring.k_S`;
+    /// for a missing or unknown field, the object that should or should not
+    /// hold it), empty for a syntax error outside any field; serde's message
+    /// names the line and the column.
+    #[error("{origin}: {}{source}", field_prefix(field))]
     Parse {
         origin: String,
+        field: String,
         source: serde_json::Error,
     },
     /// A field parses but its value is not physical.
@@ -36,4 +40,13 @@ pub enum PhysicsError {
     /// A maneuver table that cannot be simulated.
     #[error("maneuver: {0}")]
     Maneuver(String),
+}
+
+/// "`a.b`: " for a field path, nothing for the document itself.
+fn field_prefix(field: &str) -> String {
+    if field.is_empty() {
+        String::new()
+    } else {
+        format!("`{field}`: ")
+    }
 }

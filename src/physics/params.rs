@@ -4,7 +4,7 @@
 //! The file is the user's way to model their own suspension: the default
 //! (`suspension.json`, PHYSICS.md Tables A–C) is compiled in and shipped in
 //! the FMU's `resources/`. Parsing rejects missing, unknown and mistyped
-//! fields (serde names them with line and column); [`Suspension::from_params`]
+//! fields (naming the field's path, the line and the column); [`Suspension::from_params`]
 //! rejects unphysical values and geometry whose loop cannot close at design,
 //! naming the field.
 
@@ -190,10 +190,22 @@ impl Suspension {
 
     /// Parse and validate; `origin` names the source in messages.
     pub fn from_json(text: &str, origin: &str) -> Result<Self, PhysicsError> {
-        let params: Params = serde_json::from_str(text).map_err(|source| PhysicsError::Parse {
+        let parse = |field: String, source| PhysicsError::Parse {
             origin: origin.to_string(),
+            field,
             source,
+        };
+        // serde alone names a mistyped value's line and column but not its
+        // field; the path tracker names the field.
+        let mut de = serde_json::Deserializer::from_str(text);
+        let params: Params = serde_path_to_error::deserialize(&mut de).map_err(|e| {
+            let field = match e.path().to_string().as_str() {
+                "." => String::new(),
+                path => path.to_string(),
+            };
+            parse(field, e.into_inner())
         })?;
+        de.end().map_err(|e| parse(String::new(), e))?;
         Self::from_params(params, origin)
     }
 
@@ -363,6 +375,21 @@ mod tests {
         let e = error_of(&text);
         assert!(
             e.contains("test.json") && e.contains("missing field `ubj`"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn mistyped_value_is_named_with_its_path() {
+        let text = edit(|v| v["spring"]["k_S"] = "soft".into());
+        let e = error_of(&text);
+        assert!(
+            e.starts_with("test.json: `spring.k_S`: invalid type: string \"soft\""),
+            "{e}"
+        );
+        let e = error_of(&format!("{} x", edit(|_| ())));
+        assert!(
+            e.starts_with("test.json: trailing characters at line 1"),
             "{e}"
         );
     }

@@ -14,7 +14,8 @@ target/data/generalization, which the trainer never sees; no thesis
 column, the thesis has none).
 
     python tests/fmpy/compare.py [--suite thesis|generalization] [--data DIR]
-                                 [--fmu target/fmu] [--out DIR] [maneuver ...]
+                                 [--fmu target/fmu] [--prefix Wishbone] [--out DIR]
+                                 [maneuver ...]
 
 Writes `table.md`, `results.json` and one PNG per maneuver into `--out`
 (default target/report/ and target/report/generalization/).
@@ -222,12 +223,13 @@ def monitor(physics: np.ndarray, narx: np.ndarray) -> dict:
     }
 
 
-def compare(name: str, data: Path, fmu_dir: Path, out: Path) -> dict:
-    """Simulate both FMUs on one maneuver, plot, and score it."""
+def compare(name: str, data: Path, fmu_dir: Path, out: Path, prefix: str = "Wishbone") -> dict:
+    """Simulate both FMUs (`<prefix>Physics.fmu`, `<prefix>Narx.fmu`) on one
+    maneuver, plot, and score it."""
     signals = read_maneuver(data / f"{name}.csv")
     outputs = [n for g in GROUPS for n in components(g)]
-    physics = simulate(fmu_dir / "WishbonePhysics.fmu", signals, outputs)
-    narx = simulate(fmu_dir / "WishboneNarx.fmu", signals, outputs + ["in_envelope"])
+    physics = simulate(fmu_dir / f"{prefix}Physics.fmu", signals, outputs)
+    narx = simulate(fmu_dir / f"{prefix}Narx.fmu", signals, outputs + ["in_envelope"])
     result = {
         "maneuver": name,
         "duration_s": float(signals["time"][-1]),
@@ -352,7 +354,8 @@ def table(results: list[dict], suite: Suite) -> str:
 
 
 def run(
-    data: Path, fmu_dir: Path, out: Path, names: list[str], suite: Suite = SUITES["thesis"]
+    data: Path, fmu_dir: Path, out: Path, names: list[str], suite: Suite = SUITES["thesis"],
+    prefix: str = "Wishbone",
 ) -> list[dict]:
     out.mkdir(parents=True, exist_ok=True)
     missing = [n for n in names if not (data / f"{n}.csv").is_file()]
@@ -360,7 +363,7 @@ def run(
         raise FileNotFoundError(
             f"{data}: no maneuver CSV for {', '.join(missing)} (run `{suite.generate}` first)"
         )
-    results = [compare(n, data, fmu_dir, out) for n in names]
+    results = [compare(n, data, fmu_dir, out, prefix) for n in names]
     (out / "table.md").write_text(table(results, suite))
     (out / "results.json").write_text(json.dumps(results, indent=2) + "\n")
     return results
@@ -372,6 +375,8 @@ def main(argv: list[str]) -> int:
     parser.add_argument("--data", type=Path, help="maneuver CSVs (default: the suite's)")
     parser.add_argument("--fmu", type=Path, default=ROOT / "target" / "fmu")
     parser.add_argument("--out", type=Path, help="report directory (default: the suite's)")
+    parser.add_argument("--prefix", default="Wishbone",
+                        help="model identifier prefix: <prefix>Narx.fmu, <prefix>Physics.fmu")
     parser.add_argument(
         "maneuvers",
         nargs="*",
@@ -382,7 +387,8 @@ def main(argv: list[str]) -> int:
     suite = SUITES[args.suite]
     out = args.out or suite.out
     try:
-        run(args.data or suite.data, args.fmu, out, args.maneuvers or suite.maneuvers, suite)
+        run(args.data or suite.data, args.fmu, out, args.maneuvers or suite.maneuvers, suite,
+            args.prefix)
     except FileNotFoundError as e:
         print(f"compare.py: {e}", file=sys.stderr)
         return 2

@@ -1,0 +1,193 @@
+//! `wishbone pipeline` end to end, as a user runs it: a run into an empty
+//! directory gives both FMUs and the reports; a second run skips every
+//! stage and leaves every byte; a changed geometry re-runs the physics
+//! targets and the training but not the hub loads; a bad geometry is
+//! refused naming the file, the field and the fault.
+//!
+//! The training budget is the smallest that trains (1 restart of 2 + 2
+//! epochs): the networks are not the point here, and the comparison
+//! through fmpy already takes a minute per run.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+use std::time::SystemTime;
+
+use wishbone::physics::params::DEFAULT_JSON;
+
+const STAGES: [&str; 9] = [
+    "maneuvers",
+    "excitation",
+    "targets",
+    "train_a_wc",
+    "train_q_lca",
+    "envelope",
+    "training_report",
+    "package",
+    "compare",
+];
+
+fn temp_dir(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("wishbone-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn pipeline(out: &Path, extra: &[&str]) -> Output {
+    let output = Command::new(env!("CARGO_BIN_EXE_wishbone"))
+        .arg("pipeline")
+        .arg("--out")
+        .arg(out)
+        .args(["--epochs-ol", "2", "--epochs-cl", "2", "--restarts", "1"])
+        .args(["--threads", "2"])
+        .args(extra)
+        .output()
+        .expect("running wishbone pipeline");
+    eprintln!("{}", String::from_utf8_lossy(&output.stderr));
+    println!("{}", String::from_utf8_lossy(&output.stdout));
+    output
+}
+
+/// Every file under `dir` with its bytes and modification time.
+fn snapshot(dir: &Path) -> BTreeMap<PathBuf, (Vec<u8>, SystemTime)> {
+    let mut files = BTreeMap::new();
+    let mut todo = vec![dir.to_owned()];
+    while let Some(d) = todo.pop() {
+        for entry in std::fs::read_dir(&d).unwrap() {
+            let path = entry.unwrap().path();
+            if path.is_dir() {
+                todo.push(path);
+            } else {
+                let modified = path.metadata().unwrap().modified().unwrap();
+                files.insert(path.clone(), (std::fs::read(&path).unwrap(), modified));
+            }
+        }
+    }
+    files
+}
+
+fn ran(stdout: &str, stage: &str) -> bool {
+    stdout.contains(&format!("pipeline: {stage}: running"))
+}
+
+fn up_to_date(stdout: &str, stage: &str) -> bool {
+    stdout.contains(&format!("pipeline: {stage}: up to date"))
+}
+
+#[test]
+fn pipeline_builds_skips_and_follows_the_geometry() {
+    let dir = temp_dir("pipeline");
+    let out = dir.join("run");
+
+    let first = pipeline(&out, &[]);
+    assert!(first.status.success(), "first run failed");
+    let stdout = String::from_utf8_lossy(&first.stdout);
+    for stage in STAGES {
+        assert!(ran(&stdout, stage), "first run: {stage} did not run");
+    }
+    for file in [
+        "fmu/WishboneNarx.fmu",
+        "fmu/WishbonePhysics.fmu",
+        "weights/a_wc.json",
+        "weights/q_lca.json",
+        "weights/envelope.json",
+        "report/training.md",
+        "report/table.md",
+        "report/dlc_30.png",
+        "data/racetrack.targets.csv",
+    ] {
+        assert!(out.join(file).is_file(), "{file} missing");
+    }
+    let training = std::fs::read_to_string(out.join("report/training.md")).unwrap();
+    assert!(training.contains("| a_wc |") && training.contains("| q_lca |"));
+
+    let before = snapshot(&out);
+    let second = pipeline(&out, &[]);
+    assert!(second.status.success(), "second run failed");
+    let stdout = String::from_utf8_lossy(&second.stdout);
+    for stage in STAGES {
+        assert!(
+            up_to_date(&stdout, stage),
+            "second run: {stage} not skipped"
+        );
+    }
+    assert!(
+        snapshot(&out) == before,
+        "the second run changed bytes or time stamps"
+    );
+
+    // l_0 + 1 mm: another spring preload, so other targets and networks.
+    let mut geometry: serde_json::Value = serde_json::from_str(DEFAULT_JSON).unwrap();
+    let l_0 = geometry["spring"]["l_0"].as_f64().unwrap();
+    geometry["spring"]["l_0"] = (l_0 + 0.001).into();
+    let edited = dir.join("longer_spring.json");
+    std::fs::write(&edited, geometry.to_string()).unwrap();
+    let third = pipeline(&out, &["--geometry", edited.to_str().unwrap()]);
+    let stdout = String::from_utf8_lossy(&third.stdout);
+    for stage in ["maneuvers", "excitation", "envelope"] {
+        assert!(up_to_date(&stdout, stage), "new geometry: {stage} re-ran");
+    }
+    for stage in ["targets", "train_a_wc", "train_q_lca", "package"] {
+        assert!(ran(&stdout, stage), "new geometry: {stage} did not run");
+    }
+    let targets = |files: &BTreeMap<_, (Vec<u8>, _)>| {
+        files[&out.join("data/racetrack.targets.csv")].0.clone()
+    };
+    assert!(targets(&snapshot(&out)) != targets(&before));
+    // The packager before issue 13's packaging cannot take a geometry of
+    // its own and says so; with it, the run goes on to the comparison.
+    if third.status.success() {
+        assert!(ran(&stdout, "compare"));
+    } else {
+        let stderr = String::from_utf8_lossy(&third.stderr);
+        assert!(
+            stderr.contains("this fmu-build has no --geometry")
+                && stderr.contains("cannot package --geometry"),
+            "{stderr}"
+        );
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn bad_geometry_names_the_file_the_field_and_the_fault() {
+    let dir = temp_dir("pipeline-bad");
+    let cases = [
+        (
+            "mistyped.json",
+            ("spring", "k_S"),
+            serde_json::json!("soft"),
+            "invalid type: string \"soft\", expected f64",
+        ),
+        (
+            "negative.json",
+            ("bodies", "rack"),
+            serde_json::json!({"mass": -1.0}),
+            "must be finite and > 0",
+        ),
+    ];
+    for (file, (group, field), value, fault) in cases {
+        let mut geometry: serde_json::Value = serde_json::from_str(DEFAULT_JSON).unwrap();
+        geometry[group][field] = value;
+        let path = dir.join(file);
+        std::fs::write(&path, serde_json::to_string_pretty(&geometry).unwrap()).unwrap();
+        let out = dir.join("run");
+        let output = pipeline(&out, &["--geometry", path.to_str().unwrap()]);
+        assert!(!output.status.success());
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        let name = if group == "bodies" {
+            "`bodies.rack.mass`".to_string()
+        } else {
+            format!("`{group}.{field}`")
+        };
+        assert!(
+            stderr.contains(&path.display().to_string())
+                && stderr.contains(&name)
+                && stderr.contains(fault),
+            "{stderr}"
+        );
+        assert!(!out.exists(), "a refused geometry started the stages");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
