@@ -10,6 +10,7 @@
 //! - [`data`]: the 1 kHz CSV files that connect the stages.
 //! - [`import`]: training data from elsewhere (an ADAMS export, a rig)
 //!   through a mapping file into that layout.
+//! - [`pipeline`]: stage manifests and training budgets of `wishbone pipeline`.
 
 pub mod data;
 pub mod excitation;
@@ -20,3 +21,4 @@ pub mod interface;
 pub mod maneuvers;
 pub mod narx;
 pub mod physics;
+pub mod pipeline;

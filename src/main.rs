@@ -40,6 +40,9 @@ enum Command {
     /// One task of a `--cluster` run (started by ray/wishbone_ray.py).
     #[command(hide = true)]
     Task(cli::cluster::TaskArgs),
+    /// From a suspension geometry to both FMUs, the training report and the
+    /// comparison: every stage, each skipped when up to date.
+    Pipeline(cli::pipeline::Args),
 }
 
 fn main() -> anyhow::Result<()> {
@@ -54,5 +57,6 @@ fn main() -> anyhow::Result<()> {
         Command::Coverage(args) => cli::coverage::run(args),
         Command::Envelope(args) => cli::envelope::run(args),
         Command::Task(args) => cli::cluster::run_task(args),
+        Command::Pipeline(args) => cli::pipeline::run(args),
     }
 }

@@ -7,6 +7,7 @@ pub mod excitation;
 pub mod generalization;
 pub mod import;
 pub mod maneuvers;
+pub mod pipeline;
 pub mod reference;
 pub mod search;
 pub mod train;
