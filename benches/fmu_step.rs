@@ -17,10 +17,19 @@ use wishbone::fmi::api;
 use wishbone::fmi::ffi::{
     Fmi2CallbackFunctions, Fmi2Component, Status, FMI2_CO_SIMULATION, FMI2_FALSE, FMI2_TRUE,
 };
+use wishbone::fmi::identity::{self, Identity};
 use wishbone::fmi::model::Model;
 use wishbone::narx::fmu::NarxFmu;
 use wishbone::physics::fmu::PhysicsFmu;
 use wishbone_fixture_fmu::Lag;
+
+/// The identity the bench's `resources/identity.json` gives `M`.
+fn identity<M: Model>() -> Identity {
+    Identity {
+        model_identifier: M::MODEL_IDENTIFIER.into(),
+        guid: "{bench}".into(),
+    }
+}
 
 /// `resources/` as the packager lays it out.
 fn resources<M: Model>() -> PathBuf {
@@ -37,6 +46,7 @@ fn resources<M: Model>() -> PathBuf {
         )
         .unwrap();
     }
+    std::fs::write(dir.join(identity::FILE), identity::<M>().to_json()).unwrap();
     dir
 }
 
@@ -49,7 +59,7 @@ fn started<M: Model>() -> Fmi2Component {
         component_environment: null_mut::<c_void>(),
     };
     let uri = CString::new(format!("file://{}", resources::<M>().display())).unwrap();
-    let guid = CString::new(M::GUID).unwrap();
+    let guid = CString::new(identity::<M>().guid).unwrap();
     // SAFETY: valid strings and callbacks; the instance is used on this thread only.
     unsafe {
         let c = api::instantiate::<M>(

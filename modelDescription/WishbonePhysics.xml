@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="WishbonePhysics"
-  guid="{9d68a3a1-263d-4faf-9bce-6a6f7b4e427b}"
+  guid="{f75c5101-2a27-5c76-b866-26442f68ff61}"
   description="Rigid multibody model of a front-left double-wishbone suspension (chassis fixed, gravity on): LCA angle as the generalized coordinate, closed-form loop closure, Kane&apos;s equation with the mass and inertia of carrier, UCA, LCA, tie rod and rack, linear spring/damper with bump and rebound stops, 30 Hz rack actuator, RK4 at 1 ms. Hub loads in the wheel-carrier frame; outputs in the chassis frame (ISO 8855). Starts at static equilibrium for the initial inputs. Geometry from resources/suspension.json. Model Exchange under a fixed-step explicit Euler solver: stable up to a 0.01 s step, accurate at 0.001 s (the DefaultExperiment stepSize)."
   generationTool="Wishbone 0.1.0"
   variableNamingConvention="flat"

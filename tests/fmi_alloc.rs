@@ -146,7 +146,7 @@ fn model_exchange_event_and_derivative_calls_allocate_nothing() {
 /// One HIL cycle of a shipped FMU through the C ABI: set the 7 hub inputs,
 /// one 1 ms step, read the 9 outputs shared by both FMUs.
 fn shipped_cycle_allocates_nothing<M: wishbone::fmi::model::Model>() {
-    let fmu = instantiate_shipped::<M>(Kind::CoSimulation);
+    let fmu = instantiate::<M>(Kind::CoSimulation);
     assert_eq!(fmu.set_real(&[2], &[691.6]), Status::Ok);
     fmu.initialize();
     let u_vr = [0u32, 1, 2, 3, 4, 5, 6];
@@ -196,7 +196,7 @@ fn wishbone_physics_cycle_allocates_nothing() {
 
 #[test]
 fn wishbone_physics_model_exchange_calls_allocate_nothing() {
-    let me = instantiate_shipped::<PhysicsFmu>(Kind::ModelExchange);
+    let me = instantiate::<PhysicsFmu>(Kind::ModelExchange);
     assert_eq!(me.set_real(&[2], &[691.6]), Status::Ok);
     me.initialize();
     assert_eq!(me.new_discrete_states().0, Status::Ok);

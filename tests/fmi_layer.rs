@@ -184,7 +184,6 @@ struct Panicky;
 
 impl Model for Panicky {
     const MODEL_IDENTIFIER: &'static str = "Panicky";
-    const GUID: &'static str = "{panicky}";
     const DESCRIPTION: &'static str = "panics in step";
     const KIND: ModelKind = ModelKind::Sampled;
     const VARIABLES: &'static [Variable] = &[];
@@ -232,7 +231,7 @@ fn failure<M: Model>(kind: Kind, guid: &str, uri: Option<&str>) -> String {
 
 #[test]
 fn a_wrong_guid_gives_null_and_names_both_guids() {
-    let uri = file_uri(&resources());
+    let uri = file_uri(&resources::<Lag>());
     let m = failure::<Lag>(
         Kind::CoSimulation,
         "{00000000-0000-0000-0000-000000000000}",
@@ -240,7 +239,7 @@ fn a_wrong_guid_gives_null_and_names_both_guids() {
     );
     assert!(m.starts_with("fmi2Instantiate: fmuGUID"), "{m}");
     assert!(
-        m.contains("{00000000-0000-0000-0000-000000000000}") && m.contains(Lag::GUID),
+        m.contains("{00000000-0000-0000-0000-000000000000}") && m.contains(&guid::<Lag>()),
         "{m}"
     );
     // A '%' in host input reaches the host's printf as text.
@@ -251,7 +250,8 @@ fn a_wrong_guid_gives_null_and_names_both_guids() {
 #[test]
 fn file_uri_forms_and_percent_encoded_spaces_all_find_the_resources() {
     let dir = temp_dir("uri forms");
-    std::fs::copy(resources().join("lag.json"), dir.join("lag.json")).unwrap();
+    std::fs::copy(resources::<Lag>().join("lag.json"), dir.join("lag.json")).unwrap();
+    write_identity::<Lag>(&dir);
     let path = dir.display().to_string();
     let encoded = path.replace(' ', "%20");
     for uri in [
@@ -261,7 +261,7 @@ fn file_uri_forms_and_percent_encoded_spaces_all_find_the_resources() {
         format!("file://localhost{encoded}"),
         format!("file://{path}"), // unencoded spaces are accepted as they are
     ] {
-        let r = instantiate_with::<Lag>(Kind::CoSimulation, Lag::GUID, Some(&uri), false);
+        let r = instantiate_with::<Lag>(Kind::CoSimulation, &guid::<Lag>(), Some(&uri), false);
         assert!(r.is_ok(), "{uri}: {:?}", r.err().map(|e| e.messages()));
     }
     std::fs::remove_dir_all(dir).unwrap();
@@ -271,17 +271,17 @@ fn file_uri_forms_and_percent_encoded_spaces_all_find_the_resources() {
 fn bad_resource_locations_give_null_and_name_the_fault() {
     let m = failure::<Lag>(
         Kind::CoSimulation,
-        Lag::GUID,
+        &guid::<Lag>(),
         Some("http://example.com/resources"),
     );
     assert!(m.contains("not a file URI"), "{m}");
-    let m = failure::<Lag>(Kind::CoSimulation, Lag::GUID, Some("file:resources"));
+    let m = failure::<Lag>(Kind::CoSimulation, &guid::<Lag>(), Some("file:resources"));
     assert!(m.contains("not an absolute path"), "{m}");
-    let m = failure::<Lag>(Kind::CoSimulation, Lag::GUID, None);
+    let m = failure::<Lag>(Kind::CoSimulation, &guid::<Lag>(), None);
     assert!(m.contains("fmuResourceLocation is NULL"), "{m}");
     let m = failure::<Lag>(
         Kind::CoSimulation,
-        Lag::GUID,
+        &guid::<Lag>(),
         Some("file:///nonexistent/wishbone/resources"),
     );
     assert!(
@@ -291,20 +291,35 @@ fn bad_resource_locations_give_null_and_name_the_fault() {
 
     let dir = temp_dir("bad resources");
     let uri = file_uri(&dir);
-    let m = failure::<Lag>(Kind::CoSimulation, Lag::GUID, Some(&uri));
+    write_identity::<Lag>(&dir);
+    let m = failure::<Lag>(Kind::CoSimulation, &guid::<Lag>(), Some(&uri));
     assert!(m.contains("lag.json is missing"), "{m}");
     std::fs::write(dir.join("lag.json"), "{\"a\": 0.1, \"u_max\": ").unwrap();
-    let m = failure::<Lag>(Kind::CoSimulation, Lag::GUID, Some(&uri));
+    let m = failure::<Lag>(Kind::CoSimulation, &guid::<Lag>(), Some(&uri));
     assert!(
         m.contains("lag.json") && m.contains("EOF while parsing"),
         "{m}"
     );
     std::fs::write(dir.join("lag.json"), "{\"a\": 1.5, \"u_max\": 10}").unwrap();
-    let m = failure::<Lag>(Kind::CoSimulation, Lag::GUID, Some(&uri));
+    let m = failure::<Lag>(Kind::CoSimulation, &guid::<Lag>(), Some(&uri));
     assert!(
         m.contains("lag.json: field a = 1.5 is outside (0, 1]"),
         "{m}"
     );
+    std::fs::remove_dir_all(dir).unwrap();
+}
+
+#[test]
+fn a_missing_or_corrupt_identity_gives_null_and_names_the_file() {
+    let dir = temp_dir("bad identity");
+    std::fs::copy(resources::<Lag>().join("lag.json"), dir.join("lag.json")).unwrap();
+    let uri = file_uri(&dir);
+    let file = dir.join("identity.json").display().to_string();
+    let m = failure::<Lag>(Kind::CoSimulation, &guid::<Lag>(), Some(&uri));
+    assert!(m.contains(&file) && m.contains("cannot read"), "{m}");
+    std::fs::write(dir.join("identity.json"), "{\"modelIdentifier\": ").unwrap();
+    let m = failure::<Lag>(Kind::CoSimulation, &guid::<Lag>(), Some(&uri));
+    assert!(m.contains(&file) && m.contains("EOF while parsing"), "{m}");
     std::fs::remove_dir_all(dir).unwrap();
 }
 
@@ -318,8 +333,8 @@ fn an_invalid_fmu_type_gives_null() {
         step_finished: None,
         component_environment: &*log as *const Recorder as *mut std::ffi::c_void,
     };
-    let uri = std::ffi::CString::new(file_uri(&resources())).unwrap();
-    let guid = std::ffi::CString::new(Lag::GUID).unwrap();
+    let uri = std::ffi::CString::new(file_uri(&resources::<Lag>())).unwrap();
+    let guid = std::ffi::CString::new(guid::<Lag>()).unwrap();
     // SAFETY: valid strings and callbacks.
     let c = unsafe {
         api::instantiate::<Lag>(
@@ -980,16 +995,17 @@ fn serialized_states_of_other_models_builds_versions_or_truncated_are_rejected()
             .unwrap()
     };
     let mut b = good.clone();
-    let g = at(Lag::GUID.as_bytes());
+    let lag_guid = guid::<Lag>();
+    let g = at(lag_guid.as_bytes());
     b[g + 1] = b'0';
     let m = rejected(&f, &b);
     assert!(
-        m.contains("comes from a build with GUID {0c4e2a6f") && m.contains(Lag::GUID),
+        m.contains("comes from a build with GUID {0est-guid-of") && m.contains(&guid::<Lag>()),
         "{m}"
     );
 
     let mut b = good.clone();
-    let v = g + Lag::GUID.len();
+    let v = g + lag_guid.len();
     b[v..v + 4].copy_from_slice(&2u32.to_le_bytes());
     let m = rejected(&f, &b);
     assert!(

@@ -1,43 +1,101 @@
-//! `fmu-build`: package the shipped FMUs into `target/fmu/`.
+//! `fmu-build`: package the shipped FMUs into `target/fmu/`, or a user's
+//! model (its geometry, weights, side and identifier) anywhere.
 //!
 //! ```text
 //! cargo run --release -p fmu-build              build, write modelDescription/, zip target/fmu/*.fmu
 //!                                               (linux64 + win64) and target/fmu/aarch64/*.fmu
 //! cargo run --release -p fmu-build -- --platforms linux64,win64   only these binaries
+//! cargo run --release -p fmu-build -- --geometry my.json --weights my-weights/ \
+//!     --identifier Acme --side right --out dist/   AcmeNarx.fmu and AcmePhysics.fmu in dist/
 //! cargo run --release -p fmu-build -- --fixture the test-only fixture (linux64) into target/fmu-fixture/
 //! cargo run --release -p fmu-build -- --check   checked-in XML and README tables match the models
 //! cargo run --release -p fmu-build -- --readme  rewrite the README's variables tables
 //! ```
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use fmu_build::fmus::{Fmu, FIXTURE, SHIPPED};
 use fmu_build::platform::Platform;
 use fmu_build::toolchain::Toolchain;
-use fmu_build::{check_checked_in, package, workspace_root, write_readme};
+use fmu_build::{
+    check_checked_in, package, package_model, workspace_root, write_checked_in, write_readme,
+    Inputs, PackageOptions, Side,
+};
 
 const USAGE: &str =
-    "usage: fmu-build [--platforms linux64,win64,aarch64 | --fixture | --check | --readme]";
+    "usage: fmu-build [--platforms linux64,win64,aarch64] [--geometry FILE] [--weights DIR]
+                 [--identifier PREFIX] [--side left|right] [--out DIR]
+       fmu-build --fixture | --check | --readme
+
+  --platforms LIST     binaries to build (default: all three)
+  --geometry FILE      suspension JSON (default: src/physics/suspension.json)
+  --weights DIR        NARX weights and envelope (default: weights/)
+  --identifier PREFIX  model identifiers PREFIXNarx and PREFIXPhysics (default: Wishbone)
+  --side left|right    write \"side\" into the packaged geometry (default: as the file says)
+  --out DIR            where the .fmu files go (default: target/fmu)
+
+The GUID is derived from each FMU's modelDescription.xml and resources, so
+the same inputs give the same archives.";
+
+/// What the command line asks for.
+enum Command {
+    Package(PackageOptions),
+    Fixture,
+    Check,
+    Readme,
+    Help,
+}
+
+fn parse(root: &Path, args: &[String]) -> Result<Command, String> {
+    let mut options = PackageOptions::defaults(root);
+    let mut it = args.iter().map(String::as_str);
+    let mut seen: Vec<&str> = Vec::new();
+    while let Some(flag) = it.next() {
+        match flag {
+            "--fixture" | "--check" | "--readme" | "-h" | "--help" if args.len() == 1 => {
+                return Ok(match flag {
+                    "--fixture" => Command::Fixture,
+                    "--check" => Command::Check,
+                    "--readme" => Command::Readme,
+                    _ => Command::Help,
+                });
+            }
+            "--platforms" | "--geometry" | "--weights" | "--identifier" | "--side" | "--out" => {
+                if seen.contains(&flag) {
+                    return Err(format!("{flag} given twice"));
+                }
+                seen.push(flag);
+                let value = it
+                    .next()
+                    .filter(|v| !v.starts_with("--"))
+                    .ok_or_else(|| format!("{flag} needs a value"))?;
+                match flag {
+                    "--platforms" => options.platforms = Platform::parse_list(value)?,
+                    "--geometry" => options.inputs.geometry = PathBuf::from(value),
+                    "--weights" => options.inputs.weights = PathBuf::from(value),
+                    "--identifier" => options.inputs.prefix = value.to_owned(),
+                    "--side" => options.inputs.side = Some(Side::parse(value)?),
+                    _ => options.out_dir = PathBuf::from(value),
+                }
+            }
+            _ => return Err(format!("unknown arguments {args:?}")),
+        }
+    }
+    Ok(Command::Package(options))
+}
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let root = workspace_root();
-    let result = match args
-        .iter()
-        .map(String::as_str)
-        .collect::<Vec<_>>()
-        .as_slice()
-    {
-        [] => package_shipped(&root, &Platform::ALL),
-        ["--platforms", list] => {
-            Platform::parse_list(list).and_then(|platforms| package_shipped(&root, &platforms))
-        }
-        ["--fixture"] => {
+    let result = match parse(&root, &args) {
+        Err(message) => Err(format!("{message}\n{USAGE}")),
+        Ok(Command::Package(options)) => package_options(&root, &options),
+        Ok(Command::Fixture) => {
             let out_dir = root.join("target").join("fmu-fixture");
-            package_into(&root, FIXTURE, &[Toolchain::host()], &out_dir, false)
+            package_fixture(&root, FIXTURE, &out_dir)
         }
-        ["--check"] => {
+        Ok(Command::Check) => {
             let problems = check_checked_in(&root, SHIPPED);
             if problems.is_empty() {
                 println!(
@@ -49,12 +107,11 @@ fn main() -> ExitCode {
                 Err(problems.join("\n"))
             }
         }
-        ["--readme"] => write_readme(&root, SHIPPED).map_err(|e| e.to_string()),
-        ["-h" | "--help"] => {
+        Ok(Command::Readme) => write_readme(&root, SHIPPED).map_err(|e| e.to_string()),
+        Ok(Command::Help) => {
             println!("{USAGE}");
             Ok(())
         }
-        _ => Err(format!("unknown arguments {args:?}\n{USAGE}")),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -65,54 +122,52 @@ fn main() -> ExitCode {
     }
 }
 
-/// The shipped FMUs for `platforms`, refreshing `modelDescription/`: one
-/// archive per [`Platform::archive_dir`] (`target/fmu/` for linux64 and
-/// win64, `target/fmu/aarch64/`). Every toolchain is found before anything
-/// is built.
-fn package_shipped(root: &Path, platforms: &[Platform]) -> Result<(), String> {
-    let toolchains = Toolchain::find_all(platforms)?;
-    let out = root.join("target").join("fmu");
-    let mut dirs: Vec<&str> = platforms.iter().map(|p| p.archive_dir()).collect();
-    dirs.dedup();
-    for dir in dirs {
-        let group: Vec<Toolchain> = toolchains
-            .iter()
-            .filter(|t| t.platform.archive_dir() == dir)
-            .cloned()
-            .collect();
-        package_into(root, SHIPPED, &group, &out.join(dir), true)?;
+/// Package the shipped model as `options` say. The default model (the
+/// shipped geometry and weights, prefix `Wishbone`) also refreshes
+/// `modelDescription/`; into the default `target/fmu/` it also removes
+/// the archives of FMUs no longer shipped, as the harness tests every
+/// `.fmu` there.
+fn package_options(root: &Path, options: &PackageOptions) -> Result<(), String> {
+    let defaults = PackageOptions::defaults(root);
+    let written = package_model(root, options).map_err(|e| e.to_string())?;
+    for path in &written {
+        println!("fmu-build: wrote {}", path.display());
+    }
+    if options.inputs == Inputs::defaults(root) {
+        write_checked_in(root, SHIPPED).map_err(|e| e.to_string())?;
+        if options.out_dir == defaults.out_dir {
+            let mut dirs: Vec<&str> = options.platforms.iter().map(|p| p.archive_dir()).collect();
+            dirs.dedup();
+            for dir in dirs {
+                remove_stale(&options.out_dir.join(dir), SHIPPED)?;
+            }
+        }
     }
     Ok(())
 }
 
-/// Package every FMU of `fmus` with `toolchains` into `out_dir`; with
-/// `check_in`, also refresh `modelDescription/`. Stops at the first
-/// refusal; removes `.fmu` files in `out_dir` of FMUs no longer listed.
-fn package_into(
-    root: &Path,
-    fmus: &[Fmu],
-    toolchains: &[Toolchain],
-    out_dir: &Path,
-    check_in: bool,
-) -> Result<(), String> {
-    std::fs::create_dir_all(out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
+/// The fixture FMUs, linux64, into `out_dir`.
+fn package_fixture(root: &Path, fmus: &[Fmu], out_dir: &Path) -> Result<(), String> {
+    let inputs = Inputs::defaults(root);
     for fmu in fmus {
-        let path = package(root, fmu, toolchains, out_dir, check_in).map_err(|e| e.to_string())?;
-        let platforms: Vec<&str> = toolchains.iter().map(|t| t.platform.name()).collect();
-        println!(
-            "fmu-build: wrote {} ({})",
-            path.display(),
-            platforms.join(", ")
-        );
+        let path = package(root, fmu, &inputs, &[Toolchain::host()], out_dir)
+            .map_err(|e| e.to_string())?;
+        println!("fmu-build: wrote {} (linux64)", path.display());
     }
-    // An FMU dropped from the list must not linger for the harness to test.
+    remove_stale(out_dir, fmus)
+}
+
+/// Remove `.fmu` files in `out_dir` of FMUs not in `fmus` (default
+/// identifiers): an FMU dropped from the list must not linger for the
+/// harness to test.
+fn remove_stale(out_dir: &Path, fmus: &[Fmu]) -> Result<(), String> {
     let listing = std::fs::read_dir(out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
     for entry in listing.filter_map(Result::ok) {
         let path = entry.path();
         let name = entry.file_name().to_string_lossy().into_owned();
         let ours = fmus
             .iter()
-            .any(|f| name == format!("{}.fmu", f.identifier()));
+            .any(|f| name == format!("{}.fmu", f.table.identifier));
         if (name.ends_with(".fmu") || name.ends_with(".fmu.part")) && !ours {
             std::fs::remove_file(&path).map_err(|e| format!("{}: {e}", path.display()))?;
             println!("fmu-build: removed stale {}", path.display());

@@ -4,8 +4,12 @@
 use fmu_build::archive;
 use fmu_build::fmus::{Fmu, FIXTURE, SHIPPED};
 use fmu_build::platform::Platform;
-use fmu_build::{check_checked_in, entries, validate, workspace_root, PackError};
+use fmu_build::{check_checked_in, describe, entries, workspace_root, Inputs, PackError};
 use wishbone::fmi::model::Resource;
+
+fn defaults() -> Inputs {
+    Inputs::defaults(&workspace_root())
+}
 
 #[test]
 fn regenerating_gives_the_checked_in_bytes_for_every_shipped_model() {
@@ -20,7 +24,7 @@ fn every_model_in_the_lists_passes_check_model() {
             wishbone::fmi::xml::check(&fmu.table),
             Ok(()),
             "{}",
-            fmu.identifier()
+            fmu.table.identifier
         );
     }
 }
@@ -31,11 +35,11 @@ fn fixture_archive_is_byte_reproducible() {
     for fmu in FIXTURE {
         let library = b"\x7fELF stand-in for the cdylib".repeat(64);
         let zip = |_| {
-            let resources = validate(&root, fmu).expect("fixture resources present");
+            let described = describe(&root, fmu, &defaults()).expect("fixture resources present");
             let binaries = vec![(Platform::Linux64, library.clone())];
-            archive::zip(&entries(fmu, binaries, resources)).expect("zip")
+            archive::zip(&entries(fmu, &described, binaries)).expect("zip")
         };
-        assert_eq!(zip(1), zip(2), "{}", fmu.identifier());
+        assert_eq!(zip(1), zip(2), "{}", fmu.table.identifier);
     }
 }
 
@@ -52,7 +56,7 @@ fn missing_resource_is_refused_naming_the_file() {
         resources: MISSING,
         ..*fixture
     };
-    match validate(&workspace_root(), &fmu) {
+    match describe(&workspace_root(), &fmu, &defaults()) {
         Err(e @ PackError::MissingResource { .. }) => {
             let message = e.to_string();
             assert!(
@@ -78,7 +82,19 @@ fn resource_name_with_a_path_is_refused() {
         ..*fixture
     };
     assert!(matches!(
-        validate(&workspace_root(), &fmu),
+        describe(&workspace_root(), &fmu, &defaults()),
+        Err(PackError::ResourceName { .. })
+    ));
+    const IDENTITY: &[Resource] = &[Resource {
+        name: "identity.json",
+        source: "Cargo.toml",
+    }];
+    let fmu = Fmu {
+        resources: IDENTITY,
+        ..*fixture
+    };
+    assert!(matches!(
+        describe(&workspace_root(), &fmu, &defaults()),
         Err(PackError::ResourceName { .. })
     ));
 }
@@ -100,7 +116,7 @@ fn refused_table_stops_packaging_with_the_variable_named() {
         ..fixture.table
     };
     let fmu = Fmu { table, ..*fixture };
-    match validate(&workspace_root(), &fmu) {
+    match describe(&workspace_root(), &fmu, &defaults()) {
         Err(e @ PackError::Check { .. }) => {
             assert!(e.to_string().contains(&format!("`{name}`")), "{e}")
         }

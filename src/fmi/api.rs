@@ -21,7 +21,6 @@
 use std::any::Any;
 use std::ffi::{c_char, c_int, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
-use std::path::PathBuf;
 use std::ptr::null_mut;
 
 use super::ffi::{
@@ -30,6 +29,7 @@ use super::ffi::{
     FMI2_FALSE, FMI2_LAST_SUCCESSFUL_TIME, FMI2_MODEL_EXCHANGE, FMI2_TERMINATED,
 };
 use super::fmustate::{self, FmuState, Saved, StateError};
+use super::identity::{self, Identity};
 use super::instance::{Fault, Instance};
 use super::log::Logger;
 use super::model::{Kind, Model, VarType};
@@ -170,48 +170,47 @@ pub unsafe fn instantiate<M: Model>(
         HostLogger::new(functions),
         logging_on != FMI2_FALSE,
     );
-    let built = catch_unwind(AssertUnwindSafe(|| -> Result<(M, Interface), Fault> {
-        if name.is_none_or(|n| n.is_empty()) {
-            return Err(Fault("instanceName is NULL or empty".into()));
-        }
-        let interface = match fmu_type {
-            FMI2_MODEL_EXCHANGE => Interface::ModelExchange,
-            FMI2_CO_SIMULATION => Interface::CoSimulation,
-            t => {
+    let built = catch_unwind(AssertUnwindSafe(
+        || -> Result<(M, Interface, Identity), Fault> {
+            if name.is_none_or(|n| n.is_empty()) {
+                return Err(Fault("instanceName is NULL or empty".into()));
+            }
+            let interface = match fmu_type {
+                FMI2_MODEL_EXCHANGE => Interface::ModelExchange,
+                FMI2_CO_SIMULATION => Interface::CoSimulation,
+                t => {
+                    return Err(Fault(format!(
+                        "fmuType {t} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"
+                    )))
+                }
+            };
+            // SAFETY: NULL or a NUL-terminated string.
+            let guid = unsafe { ffi::c_str(fmu_guid) }.ok_or_else(|| null("fmuGUID"))?;
+            // The identity lives in resources/, so every FMU needs the location.
+            // SAFETY: NULL or a NUL-terminated string.
+            let loc = unsafe { ffi::c_str(fmu_resource_location) }
+                .ok_or_else(|| null("fmuResourceLocation"))?
+                .to_str()
+                .map_err(|_| Fault("fmuResourceLocation is not UTF-8".into()))?;
+            let dir = uri::file_uri_to_path(loc)?;
+            uri::check_resources(&dir, M::RESOURCES)?;
+            let identity = Identity::read(&dir)?;
+            if guid.to_bytes() != identity.guid.as_bytes() {
                 return Err(Fault(format!(
-                    "fmuType {t} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"
-                )))
-            }
-        };
-        // SAFETY: NULL or a NUL-terminated string.
-        let guid = unsafe { ffi::c_str(fmu_guid) }.ok_or_else(|| null("fmuGUID"))?;
-        if guid.to_bytes() != M::GUID.as_bytes() {
-            return Err(Fault(format!(
-                "fmuGUID {:?} does not match this binary's GUID {:?} (modelDescription.xml and binary come from different builds)",
+                "fmuGUID {:?} does not match this FMU's GUID {:?} in {} (modelDescription.xml and resources/ come from different packagings)",
                 guid.to_string_lossy(),
-                M::GUID
+                identity.guid,
+                dir.join(identity::FILE).display()
             )));
-        }
-        // SAFETY: NULL or a NUL-terminated string.
-        let dir = match unsafe { ffi::c_str(fmu_resource_location) } {
-            None if M::RESOURCES.is_empty() => PathBuf::new(),
-            None => return Err(null("fmuResourceLocation")),
-            Some(loc) => {
-                let loc = loc
-                    .to_str()
-                    .map_err(|_| Fault("fmuResourceLocation is not UTF-8".into()))?;
-                let dir = uri::file_uri_to_path(loc)?;
-                uri::check_resources(&dir, M::RESOURCES)?;
-                dir
             }
-        };
-        let model = M::instantiate(&dir)
-            .map_err(|e| Fault(format!("cannot load the model from {}: {e}", dir.display())))?;
-        Ok((model, interface))
-    }));
+            let model = M::instantiate(&dir)
+                .map_err(|e| Fault(format!("cannot load the model from {}: {e}", dir.display())))?;
+            Ok((model, interface, identity))
+        },
+    ));
     let fault = match built {
-        Ok(Ok((model, interface))) => {
-            return ffi::into_raw(Box::new(Instance::new(model, interface, log)));
+        Ok(Ok((model, interface, identity))) => {
+            return ffi::into_raw(Box::new(Instance::new(model, interface, log, identity)));
         }
         Ok(Err(fault)) => fault,
         Err(payload) => Fault(format!(
@@ -574,7 +573,7 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
         unsafe { instance::<M>(c) },
         &calls::SERIALIZED_FMU_STATE_SIZE,
         |inst| {
-            let n = fmustate::serialize(saved(&inst.states, fmu_state)?).len();
+            let n = fmustate::serialize(saved(&inst.states, fmu_state)?, &inst.identity).len();
             // SAFETY: NULL or the host's out-pointer.
             if unsafe { ffi::write_out(size, n) } {
                 Ok(Status::Ok)
@@ -596,7 +595,7 @@ pub unsafe fn serialize_fmu_state<M: Model>(
         unsafe { instance::<M>(c) },
         &calls::SERIALIZE_FMU_STATE,
         |inst| {
-            let bytes = fmustate::serialize(saved(&inst.states, fmu_state)?);
+            let bytes = fmustate::serialize(saved(&inst.states, fmu_state)?, &inst.identity);
             if size != bytes.len() {
                 return Err(StateError::BufferSize {
                     given: size,
@@ -627,7 +626,8 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
             // SAFETY: the host's buffer holds `size` bytes.
             let bytes = unsafe { ffi::slice(serialized_state.cast::<u8>(), size) }
                 .ok_or_else(|| null("serializedState"))?;
-            let saved = fmustate::deserialize(bytes, &inst.core.model, inst.interface)?;
+            let saved =
+                fmustate::deserialize(bytes, &inst.core.model, inst.interface, &inst.identity)?;
             // SAFETY: module contract.
             unsafe { store(inst, fmu_state, saved) }?;
             Ok(Status::Ok)

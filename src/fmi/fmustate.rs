@@ -8,8 +8,8 @@
 //! |---|---|
 //! | magic `WBFMUST\0` | 8 |
 //! | format version ([`FORMAT_VERSION`]) | u32 |
-//! | model identifier | u32 length + UTF-8 |
-//! | GUID | u32 length + UTF-8 |
+//! | model identifier (the packaged [`Identity`]) | u32 length + UTF-8 |
+//! | GUID (the packaged [`Identity`]) | u32 length + UTF-8 |
 //! | `Model::STATE_VERSION` | u32 |
 //! | interface (0 = Model Exchange, 1 = Co-Simulation) | u8 |
 //! | FMI state ([`State::code`]) | u8 |
@@ -23,13 +23,16 @@
 //! | model state (`Model::serialize`) | u64 length + bytes |
 //!
 //! Reading checks every field in order and refuses a state from another
-//! model, build or version, a truncated record and trailing bytes.
+//! model, packaging or version, a truncated record and trailing bytes.
+//! The identity is the one of the instance's `resources/identity.json`: the
+//! same binary packaged as two models gives states that do not mix.
 
 use std::ffi::c_void;
 
 use thiserror::Error;
 
 use super::clock::{Clock, MAX_TICKS};
+use super::identity::Identity;
 use super::instance::{Core, HeldInputs};
 use super::model::{Model, ModelError};
 use super::state::{Interface, State};
@@ -110,17 +113,11 @@ pub enum StateError {
     #[error("serialized FMU state has format version {found}, this FMU reads version {expected}")]
     FormatVersion { found: u32, expected: u32 },
     #[error("serialized FMU state belongs to model {found:?}, this FMU is {expected:?}")]
-    OtherModel {
-        found: String,
-        expected: &'static str,
-    },
+    OtherModel { found: String, expected: String },
     #[error(
         "serialized FMU state comes from a build with GUID {found}, this FMU has GUID {expected}"
     )]
-    OtherGuid {
-        found: String,
-        expected: &'static str,
-    },
+    OtherGuid { found: String, expected: String },
     #[error(
         "serialized FMU state has model state version {found}, this FMU reads version {expected}"
     )]
@@ -139,14 +136,14 @@ pub enum StateError {
     NotOurs(String),
 }
 
-/// Serialize a saved state.
-pub fn serialize<M: Model>(saved: &FmuState<M>) -> Vec<u8> {
+/// Serialize a saved state of the FMU packaged as `identity`.
+pub fn serialize<M: Model>(saved: &FmuState<M>, identity: &Identity) -> Vec<u8> {
     let c = &saved.core;
     let mut out = Vec::with_capacity(128);
     out.extend_from_slice(&MAGIC);
     out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
-    put_str(&mut out, M::MODEL_IDENTIFIER);
-    put_str(&mut out, M::GUID);
+    put_str(&mut out, &identity.model_identifier);
+    put_str(&mut out, &identity.guid);
     out.extend_from_slice(&M::STATE_VERSION.to_le_bytes());
     out.push(match saved.interface {
         Interface::ModelExchange => 0,
@@ -252,12 +249,14 @@ fn flag(field: &'static str, b: u8) -> Result<bool, StateError> {
     }
 }
 
-/// Read a serialized state for an instance of `interface` whose current
-/// model is `template` (cloned, then overwritten by the model's bytes).
+/// Read a serialized state for an instance of `interface`, packaged as
+/// `identity`, whose current model is `template` (cloned, then overwritten
+/// by the model's bytes).
 pub fn deserialize<M: Model>(
     bytes: &[u8],
     template: &M,
     interface: Interface,
+    identity: &Identity,
 ) -> Result<FmuState<M>, StateError> {
     let mut r = Reader { bytes, at: 0 };
     let magic = r.take("magic", MAGIC.len())?;
@@ -272,17 +271,17 @@ pub fn deserialize<M: Model>(
         });
     }
     let found = r.str("model identifier")?;
-    if found != M::MODEL_IDENTIFIER {
+    if found != identity.model_identifier {
         return Err(StateError::OtherModel {
             found,
-            expected: M::MODEL_IDENTIFIER,
+            expected: identity.model_identifier.clone(),
         });
     }
     let found = r.str("GUID")?;
-    if found != M::GUID {
+    if found != identity.guid {
         return Err(StateError::OtherGuid {
             found,
-            expected: M::GUID,
+            expected: identity.guid.clone(),
         });
     }
     let found = r.u32("model state version")?;

@@ -7,6 +7,7 @@ use std::fmt;
 use super::clock::{Clock, ClockError};
 use super::ffi::{Fmi2EventInfo, Status, FMI2_FALSE, FMI2_TRUE};
 use super::fmustate::{Saved, StateError};
+use super::identity::{Identity, IdentityError};
 use super::log::{Logger, UnknownCategory};
 use super::model::{Kind, Model, ModelError, VarType};
 use super::state::{Interface, State};
@@ -38,7 +39,8 @@ fault_from!(
     ValueError,
     StateError,
     UriError,
-    ResourceError
+    ResourceError,
+    IdentityError
 );
 
 impl From<UnknownCategory> for Fault {
@@ -95,10 +97,13 @@ pub struct Instance<M: Model> {
     pub log: Logger,
     /// FMU states handed to the host, freed with the instance.
     pub states: Saved<M>,
+    /// Who this FMU is (from `resources/identity.json`), written into and
+    /// checked against its serialized FMU states.
+    pub identity: Identity,
 }
 
 impl<M: Model> Instance<M> {
-    pub fn new(model: M, interface: Interface, log: Logger) -> Self {
+    pub fn new(model: M, interface: Interface, log: Logger, identity: Identity) -> Self {
         Self {
             core: Core {
                 model,
@@ -110,6 +115,7 @@ impl<M: Model> Instance<M> {
             interface,
             log,
             states: Saved::default(),
+            identity,
         }
     }
 

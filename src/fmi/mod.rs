@@ -7,6 +7,7 @@
 //! - [`state`]: the state machine, one allowed-mask per function.
 //! - [`log`]: the host logger and the log categories.
 //! - [`uri`]: the resource location URI and the resource check.
+//! - [`identity`]: the model identifier and GUID the packager wrote into `resources/`.
 //! - [`clock`]: time as integer ticks of the sample time.
 //! - [`values`]: value-reference dispatch and settability.
 //! - [`instance`]: one instance and the stepping rules.
@@ -19,7 +20,9 @@
 //! The packager writes the XML from [`model::Model`]'s consts,
 //! [`capabilities::MODEL_EXCHANGE_ATTRIBUTES`],
 //! [`capabilities::CO_SIMULATION_ATTRIBUTES`] and [`log::CATEGORIES`]; the
-//! binary's behaviour and the XML therefore share one source.
+//! binary's behaviour and the XML therefore share one source. The
+//! identity (modelIdentifier, GUID) is the packager's: written into both
+//! the XML and `resources/identity.json`, which the binary reads.
 
 pub mod api;
 pub mod capabilities;
@@ -27,6 +30,7 @@ pub mod clock;
 pub mod export;
 pub mod ffi;
 pub mod fmustate;
+pub mod identity;
 pub mod instance;
 pub mod log;
 pub mod model;

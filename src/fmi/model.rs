@@ -161,7 +161,10 @@ pub struct Unit {
 pub struct Resource {
     /// File name inside `resources/`, e.g. `suspension.json`.
     pub name: &'static str,
-    /// Source path relative to the workspace root, e.g. `weights/a_wc.json`.
+    /// Source path of the default build, relative to the workspace root,
+    /// e.g. `weights/a_wc.json`. The packager reads a user's model from its
+    /// own files by this path: the shipped geometry stands for
+    /// `--geometry`, a file under `weights/` for that file of `--weights`.
     pub source: &'static str,
 }
 
@@ -243,10 +246,12 @@ impl std::fmt::Display for Warning {
 /// The equations of one FMU. All methods on the 1 ms path (`set_real`,
 /// `get_real`, `step`, `derivatives`, state get/set) must not allocate.
 pub trait Model: Sized + Send + Clone + 'static {
-    /// `modelName` and `modelIdentifier` (name of the `.so`).
+    /// The model identifier of the default packaging (`fmu-build` with no
+    /// `--identifier`), which also names the model in the checks and the
+    /// README. A packaged FMU's own identifier and GUID are in its
+    /// `resources/identity.json` ([`crate::fmi::identity`]): the binary is
+    /// the same for every packaging.
     const MODEL_IDENTIFIER: &'static str;
-    /// The GUID the binary checks at `fmi2Instantiate`.
-    const GUID: &'static str;
     /// One-paragraph description for the XML and the documentation.
     const DESCRIPTION: &'static str;
     /// Sample time / internal step [s]. Co-Simulation takes any step; whole
@@ -255,8 +260,9 @@ pub trait Model: Sized + Send + Clone + 'static {
     const KIND: Kind;
     const VARIABLES: &'static [Variable];
     const UNITS: &'static [Unit];
-    /// Files the model reads from `resources/` (the packager copies them
-    /// and refuses to build when one is missing).
+    /// Files the model reads from `resources/` (the packager copies them,
+    /// and refuses to build when one is missing or [`Model::instantiate`]
+    /// refuses them). `identity.json` is the layer's, never a model's.
     const RESOURCES: &'static [Resource];
     /// Version of [`Model::serialize`]'s byte format.
     const STATE_VERSION: u32;
@@ -310,7 +316,7 @@ pub trait Model: Sized + Send + Clone + 'static {
     }
 
     /// Append the model's state to `out` in an explicit, versioned format
-    /// (the layer adds the model identifier, GUID and `STATE_VERSION`).
+    /// (the layer adds the packaged identity and `STATE_VERSION`).
     fn serialize(&self, out: &mut Vec<u8>);
     /// Restore from bytes written by [`Model::serialize`] with the same
     /// `STATE_VERSION`; on error `self` is unchanged.

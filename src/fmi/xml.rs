@@ -2,10 +2,11 @@
 //! and the checks that refuse a table the standard or an importer would
 //! reject.
 //!
-//! The XML is never written by hand: [`model_description`] derives every
-//! element from the [`Model`] consts and the layer's capability flags, with
-//! no date and no environment in it, so the same table gives the same bytes
-//! (the packager checks the files in `modelDescription/` against it).
+//! The XML is never written by hand: [`write`] derives every element from
+//! the [`Model`] consts, the packager's [`Identity`] and the layer's
+//! capability flags, with no date and no environment in it, so the same
+//! table and identity give the same bytes (the packager checks the files in
+//! `modelDescription/` against it).
 //!
 //! Dependencies: a variable's [`Variable::dependencies`] names what it
 //! depends on directly, parameters included. The writer turns that list into
@@ -20,6 +21,7 @@
 use std::collections::BTreeSet;
 use std::fmt::Write as _;
 
+use super::identity::Identity;
 use super::model::{Causality, Initial, Kind, Model, Unit, VarType, Variability, Variable};
 use super::{capabilities, log};
 
@@ -28,11 +30,14 @@ use super::{capabilities, log};
 pub const DEFAULT_STOP_TIME: f64 = 10.0;
 
 /// The parts of a [`Model`] the XML is made of. A plain value, so tests can
-/// describe a model without implementing its equations.
+/// describe a model without implementing its equations. The identity
+/// (model identifier and GUID) is not part of it: the packager chooses the
+/// identifier and derives the GUID from the archive's content.
 #[derive(Debug, Clone, Copy)]
 pub struct Table {
+    /// The model's default identifier ([`Model::MODEL_IDENTIFIER`]), which
+    /// names it in the checks' messages and the README.
     pub identifier: &'static str,
-    pub guid: &'static str,
     pub description: &'static str,
     /// [s] internal step, `DefaultExperiment stepSize`
     pub sample_time: f64,
@@ -45,7 +50,6 @@ impl Table {
     pub const fn of<M: Model>() -> Table {
         Table {
             identifier: M::MODEL_IDENTIFIER,
-            guid: M::GUID,
             description: M::DESCRIPTION,
             sample_time: M::SAMPLE_TIME,
             kind: M::KIND,
@@ -53,11 +57,6 @@ impl Table {
             units: M::UNITS,
         }
     }
-}
-
-/// The FMI 2.0 `modelDescription.xml` of `M`.
-pub fn model_description<M: Model>() -> String {
-    write(&Table::of::<M>())
 }
 
 /// Every reason `M`'s table would give a wrong or rejected
@@ -70,15 +69,16 @@ pub fn check_model<M: Model>() -> Result<(), Vec<String>> {
 // Writer
 // ---------------------------------------------------------------------------
 
-/// The XML of `table`, with the capability flags of the generic layer
-/// ([`capabilities`]) and its log categories ([`log::CATEGORIES`]).
-pub fn write(table: &Table) -> String {
+/// The XML of `table` packaged as `identity` (its `modelName`,
+/// `modelIdentifier` and `guid`), with the capability flags of the generic
+/// layer ([`capabilities`]) and its log categories ([`log::CATEGORIES`]).
+pub fn write(table: &Table, identity: &Identity) -> String {
     let mut x = String::with_capacity(8192);
-    let id = esc(table.identifier);
+    let id = esc(&identity.model_identifier);
     x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     x.push_str("<fmiModelDescription\n  fmiVersion=\"2.0\"\n");
     let _ = writeln!(x, "  modelName=\"{id}\"");
-    let _ = writeln!(x, "  guid=\"{}\"", esc(table.guid));
+    let _ = writeln!(x, "  guid=\"{}\"", esc(&identity.guid));
     let _ = writeln!(x, "  description=\"{}\"", esc(table.description));
     let _ = writeln!(
         x,
@@ -454,20 +454,11 @@ pub fn check(table: &Table) -> Result<(), Vec<String>> {
     let mut errors = Vec::new();
     let mut err = |m: String| errors.push(format!("{}: {m}", table.identifier));
 
-    if table.identifier.is_empty()
-        || !table
-            .identifier
-            .chars()
-            .all(|c| c.is_ascii_alphanumeric() || c == '_')
-        || table.identifier.starts_with(|c: char| c.is_ascii_digit())
-    {
+    if !super::identity::is_c_identifier(table.identifier) {
         err(format!(
             "model identifier `{}` is not a C identifier",
             table.identifier
         ));
-    }
-    if table.guid.trim().is_empty() {
-        err("empty GUID".into());
     }
     if table.description.trim().is_empty() {
         err("empty model description".into());
@@ -850,9 +841,15 @@ mod tests {
         },
     ];
 
+    fn identity() -> Identity {
+        Identity {
+            model_identifier: "Oscillator".into(),
+            guid: "{5b1c4b7e-0a34-4a8f-9d0e-6b1f3c9a2d11}".into(),
+        }
+    }
+
     const OSCILLATOR: Table = Table {
         identifier: "Oscillator",
-        guid: "{5b1c4b7e-0a34-4a8f-9d0e-6b1f3c9a2d11}",
         description: "Mass-spring oscillator for the XML tests",
         sample_time: 1e-3,
         kind: Kind::Continuous { n_states: 2 },
@@ -897,7 +894,7 @@ mod tests {
 
     #[test]
     fn outputs_list_every_output_in_index_order_with_their_run_time_knowns() {
-        let xml = write(&OSCILLATOR);
+        let xml = write(&OSCILLATOR, &identity());
         let outputs = section(&xml, "Outputs");
         let expected = [
             "<Unknown index=\"3\" dependencies=\"\"/>",
@@ -918,7 +915,7 @@ mod tests {
 
     #[test]
     fn derivatives_follow_state_order_and_point_at_their_states() {
-        let xml = write(&OSCILLATOR);
+        let xml = write(&OSCILLATOR, &identity());
         let derivatives = section(&xml, "Derivatives");
         assert!(derivatives
             .contains("<Unknown index=\"5\" dependencies=\"4\" dependenciesKind=\"dependent\"/>"));
@@ -930,7 +927,7 @@ mod tests {
 
     #[test]
     fn initial_unknowns_are_the_fmi2_set_with_parameters_as_knowns() {
-        let xml = write(&OSCILLATOR);
+        let xml = write(&OSCILLATOR, &identity());
         let init = section(&xml, "InitialUnknowns");
         // Exact states/outputs x, v are knowns; derivatives and calculated
         // outputs are unknowns, and the exact parameter k (2) is a known.
@@ -960,7 +957,7 @@ mod tests {
             ));
         });
         assert_eq!(check(&t), Ok(()));
-        let xml = write(&t);
+        let xml = write(&t, &identity());
         assert!(
             section(&xml, "InitialUnknowns").contains("<Unknown index=\"9\" dependencies=\"2\"")
         );
@@ -971,7 +968,7 @@ mod tests {
 
     #[test]
     fn inputs_carry_start_and_no_initial_and_defaults_are_written_out() {
-        let xml = write(&OSCILLATOR);
+        let xml = write(&OSCILLATOR, &identity());
         assert!(xml.contains(
             "<ScalarVariable name=\"F\" valueReference=\"0\" causality=\"input\" variability=\"continuous\" description=\"a variable\">\n      <Real unit=\"N\" start=\"0\"/>"
         ));
@@ -981,7 +978,7 @@ mod tests {
 
     #[test]
     fn unit_definitions_carry_si_exponents() {
-        let xml = write(&OSCILLATOR);
+        let xml = write(&OSCILLATOR, &identity());
         assert!(xml.contains(
             "<Unit name=\"N\">\n      <BaseUnit kg=\"1\" m=\"1\" s=\"-2\"/>\n    </Unit>"
         ));
@@ -990,7 +987,7 @@ mod tests {
 
     #[test]
     fn header_flags_and_experiment_state_the_layer_truthfully() {
-        let xml = write(&OSCILLATOR);
+        let xml = write(&OSCILLATOR, &identity());
         for attr in [
             "fmiVersion=\"2.0\"",
             "modelName=\"Oscillator\"",
@@ -1018,7 +1015,10 @@ mod tests {
 
     #[test]
     fn same_table_gives_same_bytes() {
-        assert_eq!(write(&OSCILLATOR), write(&OSCILLATOR));
+        assert_eq!(
+            write(&OSCILLATOR, &identity()),
+            write(&OSCILLATOR, &identity())
+        );
     }
 
     #[test]
@@ -1027,7 +1027,7 @@ mod tests {
             description: "x < 1 & y > \"2\" 'ok'\nnext",
             ..OSCILLATOR
         };
-        let xml = write(&t);
+        let xml = write(&t, &identity());
         assert!(xml.contains(
             "description=\"x &lt; 1 &amp; y &gt; &quot;2&quot; &apos;ok&apos;&#10;next\""
         ));
@@ -1069,7 +1069,7 @@ mod tests {
             });
         });
         assert_eq!(check(&t), Ok(()));
-        assert!(write(&t).contains("<Boolean start=\"true\"/>"));
+        assert!(write(&t, &identity()).contains("<Boolean start=\"true\"/>"));
     }
 
     // ----- refusals ---------------------------------------------------------

@@ -315,7 +315,6 @@ impl NarxFmu {
 
 impl Model for NarxFmu {
     const MODEL_IDENTIFIER: &'static str = "WishboneNarx";
-    const GUID: &'static str = "{4b059de6-9f8a-44e7-a26c-ebf3694e391e}";
     const DESCRIPTION: &'static str =
         "Closed-loop NARX surrogate of the front-left double-wishbone \
         suspension (chassis fixed), with the outputs of WishbonePhysics: one network for the \

@@ -355,7 +355,6 @@ const STATE_FIELDS: usize = 4 + N_INPUTS + 3;
 
 impl Model for PhysicsFmu {
     const MODEL_IDENTIFIER: &'static str = "WishbonePhysics";
-    const GUID: &'static str = "{9d68a3a1-263d-4faf-9bce-6a6f7b4e427b}";
     const DESCRIPTION: &'static str = "Rigid multibody model of a front-left double-wishbone suspension \
         (chassis fixed, gravity on): LCA angle as the generalized coordinate, closed-form loop closure, \
         Kane's equation with the mass and inertia of carrier, UCA, LCA, tie rod and rack, linear \

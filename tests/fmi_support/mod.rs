@@ -13,6 +13,7 @@ use wishbone::fmi::ffi::{
     Fmi2CallbackFunctions, Fmi2CallbackLogger, Fmi2Component, Fmi2EventInfo, Fmi2FmuState, Status,
     FMI2_CO_SIMULATION, FMI2_FALSE, FMI2_MODEL_EXCHANGE, FMI2_TRUE,
 };
+use wishbone::fmi::identity::{self, Identity};
 use wishbone::fmi::instance::Instance;
 use wishbone::fmi::model::Model;
 
@@ -73,30 +74,40 @@ pub fn host_logger() -> Fmi2CallbackLogger {
     unsafe { std::mem::transmute::<Fixed, Fmi2CallbackLogger>(record) }
 }
 
-/// The fixture's resources directory.
-pub fn resources() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixture-fmu/resources")
+/// The GUID the test resources of `M` carry in their `identity.json` (the
+/// packager derives a real one from the archive's content).
+pub fn guid<M: Model>() -> String {
+    format!("{{test-guid-of-{}}}", M::MODEL_IDENTIFIER)
 }
 
-/// A `resources/` directory laid out as the packager lays it out for a
-/// shipped model: each of `M::RESOURCES` copied from its source file.
-pub fn shipped_resources<M: Model>() -> PathBuf {
+/// A `resources/` directory laid out as the packager lays it out for `M`:
+/// each of `M::RESOURCES` copied from its source file, and an
+/// `identity.json` with `M`'s default identifier and [`guid`]. Made once
+/// per model and process, so tests running in parallel share it.
+pub fn resources<M: Model>() -> PathBuf {
+    static MADE: Mutex<Vec<(&str, PathBuf)>> = Mutex::new(Vec::new());
+    let mut made = MADE.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some((_, dir)) = made.iter().find(|(id, _)| *id == M::MODEL_IDENTIFIER) {
+        return dir.clone();
+    }
     let dir = temp_dir(&format!("{} resources", M::MODEL_IDENTIFIER));
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     for r in M::RESOURCES {
         std::fs::copy(root.join(r.source), dir.join(r.name))
             .unwrap_or_else(|e| panic!("{}: {e}", r.source));
     }
+    write_identity::<M>(&dir);
+    made.push((M::MODEL_IDENTIFIER, dir.clone()));
     dir
 }
 
-/// An instance of a shipped model with its real resources.
-pub fn instantiate_shipped<M: Model>(kind: Kind) -> Fmu<M> {
-    let uri = file_uri(&shipped_resources::<M>());
-    match instantiate_with::<M>(kind, M::GUID, Some(&uri), false) {
-        Ok(f) => f,
-        Err(e) => panic!("instantiate failed: {:?}", e.messages()),
-    }
+/// `dir/identity.json` naming `M` with [`guid`].
+pub fn write_identity<M: Model>(dir: &Path) {
+    let identity = Identity {
+        model_identifier: M::MODEL_IDENTIFIER.into(),
+        guid: guid::<M>(),
+    };
+    std::fs::write(dir.join(identity::FILE), identity.to_json()).unwrap();
 }
 
 pub fn file_uri(path: &Path) -> String {
@@ -178,7 +189,12 @@ pub fn instantiate_with<M: Model>(
 }
 
 pub fn instantiate<M: Model>(kind: Kind) -> Fmu<M> {
-    match instantiate_with::<M>(kind, M::GUID, Some(&file_uri(&resources())), false) {
+    match instantiate_with::<M>(
+        kind,
+        &guid::<M>(),
+        Some(&file_uri(&resources::<M>())),
+        false,
+    ) {
         Ok(f) => f,
         Err(e) => panic!("instantiate failed: {:?}", e.messages()),
     }

@@ -95,7 +95,6 @@ impl Lag {
 
 impl Model for Lag {
     const MODEL_IDENTIFIER: &'static str = "WishboneFixtureLag";
-    const GUID: &'static str = "{8c4e2a6f-3b1d-4f7e-9a05-6d2c1e8b7f30}";
     const DESCRIPTION: &'static str =
         "Test fixture: six-channel sampled first-order lag, y(k+1) = y(k) + a (u(k) - y(k)).";
     const KIND: Kind = Kind::Sampled;

@@ -86,7 +86,6 @@ impl Oscillator {
 
 impl Model for Oscillator {
     const MODEL_IDENTIFIER: &'static str = "WishboneFixtureOscillator";
-    const GUID: &'static str = "{1f6b9d2e-7c3a-4e58-b0d4-2a9e5c7f8b61}";
     const DESCRIPTION: &'static str = "Test fixture: spring-mass-damper m x'' + c x' + k x = F.";
     const KIND: Kind = Kind::Continuous { n_states: 2 };
     const VARIABLES: &'static [Variable] = &[
