@@ -150,6 +150,9 @@ pub unsafe fn set_debug_logging<M: Model>(
 // Creation and destruction
 // ---------------------------------------------------------------------------
 
+/// What a successful `fmi2Instantiate` builds the instance from.
+type Built<M> = (M, Interface, Identity);
+
 pub unsafe fn instantiate<M: Model>(
     instance_name: Fmi2String,
     fmu_type: c_int,
@@ -170,44 +173,42 @@ pub unsafe fn instantiate<M: Model>(
         HostLogger::new(functions),
         logging_on != FMI2_FALSE,
     );
-    let built = catch_unwind(AssertUnwindSafe(
-        || -> Result<(M, Interface, Identity), Fault> {
-            if name.is_none_or(|n| n.is_empty()) {
-                return Err(Fault("instanceName is NULL or empty".into()));
-            }
-            let interface = match fmu_type {
-                FMI2_MODEL_EXCHANGE => Interface::ModelExchange,
-                FMI2_CO_SIMULATION => Interface::CoSimulation,
-                t => {
-                    return Err(Fault(format!(
-                        "fmuType {t} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"
-                    )))
-                }
-            };
-            // SAFETY: NULL or a NUL-terminated string.
-            let guid = unsafe { ffi::c_str(fmu_guid) }.ok_or_else(|| null("fmuGUID"))?;
-            // The identity lives in resources/, so every FMU needs the location.
-            // SAFETY: NULL or a NUL-terminated string.
-            let loc = unsafe { ffi::c_str(fmu_resource_location) }
-                .ok_or_else(|| null("fmuResourceLocation"))?
-                .to_str()
-                .map_err(|_| Fault("fmuResourceLocation is not UTF-8".into()))?;
-            let dir = uri::file_uri_to_path(loc)?;
-            uri::check_resources(&dir, M::RESOURCES)?;
-            let identity = Identity::read(&dir)?;
-            if guid.to_bytes() != identity.guid.as_bytes() {
+    let built = catch_unwind(AssertUnwindSafe(|| -> Result<Built<M>, Fault> {
+        if name.is_none_or(|n| n.is_empty()) {
+            return Err(Fault("instanceName is NULL or empty".into()));
+        }
+        let interface = match fmu_type {
+            FMI2_MODEL_EXCHANGE => Interface::ModelExchange,
+            FMI2_CO_SIMULATION => Interface::CoSimulation,
+            t => {
                 return Err(Fault(format!(
+                    "fmuType {t} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"
+                )))
+            }
+        };
+        // SAFETY: NULL or a NUL-terminated string.
+        let guid = unsafe { ffi::c_str(fmu_guid) }.ok_or_else(|| null("fmuGUID"))?;
+        // The identity lives in resources/, so every FMU needs the location.
+        // SAFETY: NULL or a NUL-terminated string.
+        let loc = unsafe { ffi::c_str(fmu_resource_location) }
+            .ok_or_else(|| null("fmuResourceLocation"))?
+            .to_str()
+            .map_err(|_| Fault("fmuResourceLocation is not UTF-8".into()))?;
+        let dir = uri::file_uri_to_path(loc)?;
+        uri::check_resources(&dir, M::RESOURCES)?;
+        let identity = Identity::read(&dir)?;
+        if guid.to_bytes() != identity.guid.as_bytes() {
+            return Err(Fault(format!(
                 "fmuGUID {:?} does not match this FMU's GUID {:?} in {} (modelDescription.xml and resources/ come from different packagings)",
                 guid.to_string_lossy(),
                 identity.guid,
                 dir.join(identity::FILE).display()
             )));
-            }
-            let model = M::instantiate(&dir)
-                .map_err(|e| Fault(format!("cannot load the model from {}: {e}", dir.display())))?;
-            Ok((model, interface, identity))
-        },
-    ));
+        }
+        let model = M::instantiate(&dir)
+            .map_err(|e| Fault(format!("cannot load the model from {}: {e}", dir.display())))?;
+        Ok((model, interface, identity))
+    }));
     let fault = match built {
         Ok(Ok((model, interface, identity))) => {
             return ffi::into_raw(Box::new(Instance::new(model, interface, log, identity)));
