@@ -5,7 +5,8 @@ use wishbone::data::{read_csv, MANEUVER_HEADER};
 use wishbone::maneuvers::events::plan;
 use wishbone::maneuvers::sim::run;
 use wishbone::maneuvers::vehicle::{Vehicle, VehicleParams};
-use wishbone::maneuvers::{generate, generate_scaled, ManeuverError, EVENTS};
+use wishbone::maneuvers::vehicle::{FL, RL};
+use wishbone::maneuvers::{generate, generate_scaled, Axle, ManeuverError, EVENTS};
 
 fn tmp_dir(tag: &str) -> std::path::PathBuf {
     let d = std::env::temp_dir().join(format!("wishbone-maneuvers-{tag}-{}", std::process::id()));
@@ -17,7 +18,7 @@ fn tmp_dir(tag: &str) -> std::path::PathBuf {
 fn csv_has_the_fmu_input_header_and_a_1_ms_grid() {
     let m = generate("dlc_70", 1).unwrap();
     let dir = tmp_dir("csv");
-    let path = m.write_csv(&dir).unwrap();
+    let path = m.write_csv(&dir, Axle::Front).unwrap();
     assert_eq!(path.file_name().unwrap(), "dlc_70.csv");
     // read_csv checks the header, finiteness and the uniform 1 ms grid.
     let table = read_csv(&path, &MANEUVER_HEADER).unwrap();
@@ -42,7 +43,7 @@ fn same_seed_gives_byte_identical_files_on_one_or_two_threads() {
         let dir = tmp_dir(&format!("det{threads}-{seed}"));
         pool.install(|| {
             let m = generate_scaled("road_profile", seed, 0.25).unwrap();
-            std::fs::read(m.write_csv(&dir).unwrap()).unwrap()
+            std::fs::read(m.write_csv(&dir, Axle::Front).unwrap()).unwrap()
         })
     };
     let a = bytes(1, 7);
@@ -110,5 +111,32 @@ fn plot_is_a_png_when_a_font_is_installed_and_a_clear_error_otherwise() {
             assert!(e.to_string().contains("fonts-dejavu-core"));
             assert!(matches!(plot(&m, &png), Err(PlotError::NoFont)));
         }
+    }
+}
+
+#[test]
+fn a_rear_file_holds_the_rear_left_loads_and_no_steering() {
+    let m = generate_scaled("step_steer_1", 1, 0.5).unwrap();
+    let dir = tmp_dir("rear");
+    let table = read_csv(&m.write_csv(&dir, Axle::Rear).unwrap(), &MANEUVER_HEADER).unwrap();
+    assert_eq!(
+        table.column("F_wc_z").unwrap(),
+        m.record.hub_rl[2].as_slice()
+    );
+    assert!(table.column("s_rack").unwrap().iter().all(|&s| s == 0.0));
+    assert!(
+        m.record.s_rack.iter().any(|&s| s != 0.0),
+        "the front is steered"
+    );
+    // After the 1 s ramp-in, still straight ahead: each corner carries its
+    // static load plus the downforce at speed (a few per cent).
+    let static_loads = Vehicle::new(VehicleParams::default()).static_loads();
+    for (hub, corner) in [(&m.record.hub_fl, FL), (&m.record.hub_rl, RL)] {
+        let f_z = hub[2][1000];
+        let ratio = f_z / static_loads[corner];
+        assert!(
+            (1.0..1.1).contains(&ratio),
+            "corner {corner}: {f_z} N, {ratio}"
+        );
     }
 }

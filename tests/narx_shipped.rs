@@ -35,7 +35,7 @@ fn regenerated_data() -> &'static Path {
         std::fs::create_dir_all(&dir).unwrap();
         let mut paths = vec![maneuvers::generate("racetrack", DEFAULT_SEED)
             .unwrap()
-            .write_csv(&dir)
+            .write_csv(&dir, maneuvers::Axle::Front)
             .unwrap()];
         let envelope = Envelope::default();
         for kind in Kind::ALL {

@@ -9,7 +9,7 @@ use std::f64::consts::PI;
 use std::path::Path;
 
 use nalgebra::Vector3;
-use wishbone::fmi::model::{Model, ModelError};
+use wishbone::fmi::model::Model;
 use wishbone::maneuvers::vehicle::{Vehicle, VehicleParams, RL};
 use wishbone::narx::fmu::NarxFmu;
 use wishbone::physics::dynamics::{energy, evaluate, Inputs, LoadFrame, SpringDamper, State};
@@ -175,15 +175,18 @@ fn s_rack_has_no_effect_on_the_rear_physics() {
     for y in &a {
         assert_eq!([y[18], y[19], y[22], y[23]], [0.0f64.to_bits(); 4]);
     }
-    // An importer cannot move the rack of a corner without one.
+    // An importer cannot move the rack of a corner without one: a solver's
+    // rack states (a finite-difference Jacobian perturbs them) are held at
+    // 0, and their derivatives stay 0.
     let mut fmu = PhysicsFmu::new(susp);
     fmu.initialize().unwrap();
-    match fmu.set_states(&[0.0, 0.0, 1e-3, 0.0]) {
-        Err(ModelError::Invalid { name: "s", reason }) => {
-            assert!(reason.contains("not steered"), "{reason}")
-        }
-        other => panic!("{other:?}"),
-    }
+    fmu.set_states(&[0.0, 0.0, 1e-3, -2e-3]).unwrap();
+    let mut x = [1.0; 4];
+    fmu.get_states(&mut x);
+    assert_eq!([x[2], x[3]], [0.0, 0.0]);
+    let mut dx = [1.0; 4];
+    fmu.derivatives(&mut dx).unwrap();
+    assert_eq!([dx[2], dx[3]], [0.0, 0.0]);
     println!(
         "rear: {} steps bit-identical for s_rack = 0 and a 20 mm sine",
         a.len() - 1

@@ -5,7 +5,7 @@ use anyhow::Context;
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 use std::path::PathBuf;
-use wishbone::maneuvers::{self, EVENTS};
+use wishbone::maneuvers::{self, Axle, EVENTS};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -21,6 +21,10 @@ pub struct Args {
     /// Skip the PNG plots
     #[arg(long)]
     pub no_plots: bool,
+    /// Whose hub loads: the front-left corner (steered) or the rear-left
+    /// (not steered, `s_rack` 0)
+    #[arg(long, value_enum, default_value_t = Axle::Front)]
+    pub axle: Axle,
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
@@ -54,7 +58,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             let m = maneuvers::generate(name, args.seed)
                 .with_context(|| format!("generating {name}"))?;
             let csv = m
-                .write_csv(&args.out)
+                .write_csv(&args.out, args.axle)
                 .with_context(|| format!("writing {name}"))?;
             if !args.no_plots && font.is_ok() {
                 let png = args.out.join(format!("{name}.png"));

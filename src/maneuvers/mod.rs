@@ -79,7 +79,9 @@ pub fn generate_scaled(
 
 /// Refuse a record with a non-finite load or rack value, naming where.
 fn check_finite(name: &str, r: &Record) -> Result<(), ManeuverError> {
-    match first_non_finite(&r.hub_fl, &r.s_rack) {
+    let first =
+        first_non_finite(&r.hub_fl, &r.s_rack).or_else(|| first_non_finite(&r.hub_rl, &r.s_rack));
+    match first {
         Some((i, channel)) => Err(ManeuverError::Diverged {
             name: name.to_string(),
             time: r.time[i],
@@ -89,12 +91,29 @@ fn check_finite(name: &str, r: &Record) -> Result<(), ManeuverError> {
     }
 }
 
+/// Whose hub loads a maneuver file holds: the left corner of the front or
+/// the rear axle (a right corner's FMU mirrors a left corner's loads
+/// itself, `interface::Side`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
+pub enum Axle {
+    /// Front left, steered: `s_rack` is the driver's rack command.
+    #[default]
+    Front,
+    /// Rear left, not steered: `s_rack` is 0 throughout.
+    Rear,
+}
+
 impl Maneuver {
-    /// Write `<dir>/<name>.csv` and return its path.
-    pub fn write_csv(&self, dir: &Path) -> Result<PathBuf, ManeuverError> {
+    /// Write `<dir>/<name>.csv` with the hub loads of `axle`'s left corner
+    /// and return its path.
+    pub fn write_csv(&self, dir: &Path, axle: Axle) -> Result<PathBuf, ManeuverError> {
         let path = dir.join(format!("{}.csv", self.name));
         let r = &self.record;
-        write_maneuver(&path, &r.time, &r.hub_fl, &r.s_rack)?;
+        match axle {
+            Axle::Front => write_maneuver(&path, &r.time, &r.hub_fl, &r.s_rack)?,
+            Axle::Rear => write_maneuver(&path, &r.time, &r.hub_rl, &vec![0.0; r.time.len()])?,
+        }
         Ok(path)
     }
 }

@@ -49,6 +49,8 @@ pub struct Record {
     pub hub_fl: [Vec<f64>; 6],
     /// front-right hub loads, same treatment (for the mirror check)
     pub hub_fr: [Vec<f64>; 6],
+    /// rear-left hub loads, same treatment (for a rear axle's model)
+    pub hub_rl: [Vec<f64>; 6],
     /// [m] rack command
     pub s_rack: Vec<f64>,
     /// [m] CG path
@@ -91,6 +93,7 @@ pub fn run(plan: Plan, vehicle: &Vehicle) -> Record {
     let mut rec = Record::default();
     let mut lp_fl = [LowPass::new(SAMPLE_TIME); 6];
     let mut lp_fr = [LowPass::new(SAMPLE_TIME); 6];
+    let mut lp_rl = [LowPass::new(SAMPLE_TIME); 6];
     let mut frame = road_frame(&path, 0);
     let (_, mut snap) = vehicle.derivatives(&st, &Inputs::default(), &road, &frame);
     let mut k: u64 = 0;
@@ -119,8 +122,7 @@ pub fn run(plan: Plan, vehicle: &Vehicle) -> Record {
             &st,
             &snap,
             &inputs,
-            &mut lp_fl,
-            &mut lp_fr,
+            &mut [&mut lp_fl, &mut lp_fr, &mut lp_rl],
             driver.index,
         );
 
@@ -168,16 +170,17 @@ fn record(
     st: &super::vehicle::State,
     snap: &Snapshot,
     inputs: &Inputs,
-    lp_fl: &mut [LowPass; 6],
-    lp_fr: &mut [LowPass; 6],
+    [lp_fl, lp_fr, lp_rl]: &mut [&mut [LowPass; 6]; 3],
     index: usize,
 ) {
     let w = ramp_in(t);
     let fl: HubLoads = hub_loads(&snap.tyre[FL], snap.f_z[FL], snap.r_loaded[FL]);
     let fr: HubLoads = hub_loads(&snap.tyre[FR], snap.f_z[FR], snap.r_loaded[FR]);
+    let rl: HubLoads = hub_loads(&snap.tyre[RL], snap.f_z[RL], snap.r_loaded[RL]);
     for c in 0..6 {
         rec.hub_fl[c].push(w * lp_fl[c].step(fl[c]));
         rec.hub_fr[c].push(w * lp_fr[c].step(fr[c]));
+        rec.hub_rl[c].push(w * lp_rl[c].step(rl[c]));
     }
     let (x, y) = states::position(st);
     rec.time.push(t);

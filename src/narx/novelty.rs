@@ -63,6 +63,13 @@ impl InputCells {
                 hi[c] = hi[c].max(row[c]);
             }
         }
+        // A channel the data hold constant (s_rack of a rear corner) spans
+        // one bin of unit width from its value, so the grid stays valid.
+        for c in 0..CHANNELS {
+            if hi[c] <= lo[c] {
+                hi[c] = lo[c] + 1.0;
+            }
+        }
         let mut cells = InputCells {
             grid: Grid { lo, hi },
             visited: vec![0; BINS.pow(CHANNELS as u32).div_ceil(64)],
@@ -179,6 +186,16 @@ mod tests {
         assert!(!cells.contains(&row(0.9, 0.1)));
         // 8 of the 64 cells of the one plane the data span.
         assert_eq!(cells.share(), 8.0 / BINS.pow(7) as f64);
+        // Channels 2..7 are constant (as s_rack of a rear corner): the file
+        // of such data loads, and the same combinations are inside.
+        let dir = std::env::temp_dir().join(format!("wishbone-flat-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("envelope.json");
+        let file = cells.to_file(String::new(), Vec::new());
+        std::fs::write(&path, serde_json::to_string(&file).unwrap()).unwrap();
+        let loaded = InputCells::load(&path).unwrap();
+        assert!(loaded.contains(&row(0.5, 0.5)) && !loaded.contains(&row(0.0, 1.0)));
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 
     #[test]

@@ -500,13 +500,15 @@ impl Model for PhysicsFmu {
                 reason: format!("{} is not finite", x[i]),
             });
         }
-        if !self.susp.steered && (x[2] != 0.0 || x[3] != 0.0) {
-            return Err(ModelError::Invalid {
-                name: STATES[if x[2] != 0.0 { 2 } else { 3 }],
-                reason: "this corner is not steered (suspension.json \"steered\": false): the rack states stay 0".into(),
-            });
-        }
-        self.state = State::from_array([x[0], x[1], x[2], x[3]]);
+        // A corner that is not steered has no rack: its rack states are
+        // held at 0 whatever a solver sets (a finite-difference Jacobian
+        // perturbs every state; their derivatives are 0 and stay 0).
+        let (s, s_dot) = if self.susp.steered {
+            (x[2], x[3])
+        } else {
+            (0.0, 0.0)
+        };
+        self.state = State::from_array([x[0], x[1], s, s_dot]);
         self.cache.set(None);
         Ok(())
     }

@@ -27,6 +27,11 @@ FMI2_OK, FMI2_WARNING, FMI2_DISCARD, FMI2_ERROR, FMI2_FATAL = range(5)
 ROOT = Path(__file__).resolve().parents[2]
 SHIPPED_DIR = ROOT / "target" / "fmu"
 FIXTURE_DIR = ROOT / "target" / "fmu-fixture"
+#: The rear-axle model the pipeline trains and packages in tests/run.sh
+#: (`wishbone pipeline --geometry src/physics/rear_left.json`): the harness
+#: runs on its FMUs too.
+REAR_DIR = ROOT / "target" / "pipeline" / "rear_left" / "fmu"
+REAR_PREFIX = "WishboneRear"
 
 # Per-model stimulus [offset, amplitude] in the input's own unit; inputs not
 # listed get amplitude 1 around their start value.
@@ -39,6 +44,8 @@ STIMULUS: dict[str, dict[str, tuple[float, float]]] = {
     },
 }
 STIMULUS["WishboneNarx"] = STIMULUS["WishbonePhysics"]
+# The rear corner's s_rack is ignored; its loads are of the same size.
+STIMULUS[f"{REAR_PREFIX}Narx"] = STIMULUS[f"{REAR_PREFIX}Physics"] = STIMULUS["WishbonePhysics"]
 
 
 @dataclass
@@ -139,4 +146,5 @@ class Fmu:
 
 
 def fmu_files() -> list[Path]:
-    return sorted(SHIPPED_DIR.glob("*.fmu")) + sorted(FIXTURE_DIR.glob("*.fmu"))
+    return (sorted(SHIPPED_DIR.glob("*.fmu")) + sorted(FIXTURE_DIR.glob("*.fmu"))
+            + sorted(REAR_DIR.glob("*.fmu")))

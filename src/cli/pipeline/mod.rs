@@ -19,7 +19,7 @@ use std::time::Instant;
 
 use anyhow::Context;
 use wishbone::excitation::Kind;
-use wishbone::maneuvers::{self, EVENTS};
+use wishbone::maneuvers::{self, Axle, EVENTS};
 use wishbone::narx::network::Activation;
 use wishbone::narx::train::Algorithm;
 use wishbone::physics::params::DEFAULT_JSON;
@@ -109,7 +109,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         .budget
         .training()
         .overridden(args.restarts, args.epochs_ol, args.epochs_cl);
-    let geometry = Run::geometry(args.geometry.as_deref())?;
+    let (geometry, axle) = Run::geometry(args.geometry.as_deref())?;
     if let Some(n) = args.threads {
         rayon::ThreadPoolBuilder::new()
             .num_threads(n)
@@ -119,15 +119,33 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let run = Run::new(&args.out, &geometry)?;
     let split = Split::thesis();
     let started = Instant::now();
-    hub_loads(&run, &split, args.data_seed)?;
+    hub_loads(&run, &split, args.data_seed, axle)?;
     excitation(&run, args.data_seed)?;
     let mut q_lca_files = split.training.clone();
     q_lca_files.push(EXCITATION.into());
     targets(&run, &q_lca_files)?;
-    train(&run, "a_wc", &split.training, training, args.seed)?;
-    train(&run, "q_lca", &q_lca_files, training, args.seed)?;
+    let a_wc = package::weights_stem("a_wc")?;
+    let q_lca = package::weights_stem("q_lca")?;
+    train(
+        &run,
+        "a_wc",
+        a_wc,
+        &split.training,
+        training,
+        args.seed,
+        axle,
+    )?;
+    train(
+        &run,
+        "q_lca",
+        q_lca,
+        &q_lca_files,
+        training,
+        args.seed,
+        axle,
+    )?;
     envelope(&run, &split.training)?;
-    training_report(&run)?;
+    training_report(&run, &[a_wc, q_lca])?;
     let request = package::Request {
         geometry: &run.geometry,
         weights: &run.dir.join("weights"),
@@ -141,8 +159,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         "package",
         Inputs::new()
             .file("geometry", &run.geometry)?
-            .file("a_wc", &run.weights("a_wc.json"))?
-            .file("q_lca", &run.weights("q_lca.json"))?
+            .file("a_wc", &run.weights(&format!("{a_wc}.json")))?
+            .file("q_lca", &run.weights(&format!("{q_lca}.json")))?
             .file("envelope", &run.weights("envelope.json"))?
             .option("identifier", &args.identifier)
             .option("side", args.side.name())
@@ -171,12 +189,27 @@ struct Run {
 impl Run {
     /// The geometry's text, validated: a fault names the file, the field
     /// and the fault before any stage runs.
-    fn geometry(path: Option<&Path>) -> anyhow::Result<String> {
-        let Some(path) = path else {
-            return Ok(DEFAULT_JSON.to_string());
+    /// The geometry file's text, validated, and whose hub loads it takes:
+    /// a steered corner the front axle's, a corner with a fixed toe link
+    /// the rear axle's.
+    fn geometry(path: Option<&Path>) -> anyhow::Result<(String, Axle)> {
+        let (text, susp) = match path {
+            None => (DEFAULT_JSON.to_string(), Suspension::default_front_left()),
+            Some(path) => {
+                let susp = Suspension::from_file(path)?;
+                let text = std::fs::read_to_string(path)
+                    .with_context(|| format!("reading {}", path.display()))?;
+                (text, susp)
+            }
         };
-        Suspension::from_file(path)?;
-        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))
+        Ok((
+            text,
+            if susp.steered {
+                Axle::Front
+            } else {
+                Axle::Rear
+            },
+        ))
     }
 
     fn new(dir: &Path, geometry: &str) -> anyhow::Result<Self> {
@@ -240,7 +273,7 @@ fn rel(sub: &str, file: &str) -> PathBuf {
 
 /// The hub loads of every event. Its inputs are the seed and the generator
 /// (the package version), never the geometry.
-fn hub_loads(run: &Run, split: &Split, seed: u64) -> anyhow::Result<()> {
+fn hub_loads(run: &Run, split: &Split, seed: u64, axle: Axle) -> anyhow::Result<()> {
     let mut names = split.training.clone();
     names.extend(split.comparison.iter().cloned());
     let outputs: Vec<PathBuf> = names
@@ -252,6 +285,7 @@ fn hub_loads(run: &Run, split: &Split, seed: u64) -> anyhow::Result<()> {
         Inputs::new()
             .option("seed", seed)
             .option("events", names.join(","))
+            .option("axle", format!("{axle:?}"))
             .option("wishbone", env!("CARGO_PKG_VERSION")),
         &outputs,
         || {
@@ -260,6 +294,7 @@ fn hub_loads(run: &Run, split: &Split, seed: u64) -> anyhow::Result<()> {
                 seed,
                 only: None,
                 no_plots: true,
+                axle,
             })
         },
     )
@@ -310,18 +345,24 @@ fn targets(run: &Run, files: &[String]) -> anyhow::Result<()> {
     })
 }
 
-/// One network the NARX FMU ships, the thesis configuration with the rack
-/// travel as seventh input (N = 5, n_u = 3, n_y = 4, logsig, trainbr), into
-/// `weights/<output>.json` and its Table 5-1 row `weights/<output>.md`.
+/// One network the NARX FMU ships, the thesis configuration (N = 5, n_u = 3, n_y = 4, logsig, trainbr), into
+/// `weights/<stem>.json` and its Table 5-1 row `weights/<stem>.md` (the
+/// name the packager reads it by).
 fn train(
     run: &Run,
     output: &str,
+    stem: &str,
     files: &[String],
     budget: Training,
     seed: u64,
+    axle: Axle,
 ) -> anyhow::Result<()> {
+    // A steered corner's networks see the rack travel as a seventh input;
+    // a rear corner has none (its s_rack is 0 throughout).
+    let with_s_rack = axle == Axle::Front;
     let mut inputs = Inputs::new()
         .option("files", files.join(","))
+        .option("with_s_rack", with_s_rack)
         .option("restarts", budget.restarts)
         .option("epochs_ol", budget.epochs_ol)
         .option("epochs_cl", budget.epochs_cl)
@@ -333,8 +374,8 @@ fn train(
             &run.data(&format!("{f}.targets.csv")),
         )?;
     }
-    let json = rel("weights", &format!("{output}.json"));
-    let md = rel("weights", &format!("{output}.md"));
+    let json = rel("weights", &format!("{stem}.json"));
+    let md = rel("weights", &format!("{stem}.md"));
     run.stage(
         &format!("train_{output}"),
         inputs,
@@ -348,7 +389,7 @@ fn train(
                     map: None,
                     inputs: Vec::new(),
                     targets: Vec::new(),
-                    with_s_rack: true,
+                    with_s_rack,
                     threads: None,
                 },
                 hidden: 5,
@@ -397,8 +438,8 @@ fn envelope(run: &Run, files: &[String]) -> anyhow::Result<()> {
 }
 
 /// `report/training.md`: both networks' Table 5-1 rows under one header.
-fn training_report(run: &Run) -> anyhow::Result<()> {
-    let summaries = [run.weights("a_wc.md"), run.weights("q_lca.md")];
+fn training_report(run: &Run, stems: &[&str; 2]) -> anyhow::Result<()> {
+    let summaries = stems.map(|stem| run.weights(&format!("{stem}.md")));
     let out = rel("report", "training.md");
     run.stage(
         "training_report",

@@ -6,19 +6,15 @@
 //! same `target/<profile>/`), else run by `cargo run --release -p
 //! fmu-build` in the source tree this binary was built from. It is given
 //! `--geometry FILE --weights DIR --identifier PREFIX --side SIDE --out DIR
-//! --platforms LIST`. A packager without those options (the one before
-//! issue 13's packaging; its `--help` does not name `--weights`) can only
-//! package the repository's own suspension and networks into the source
-//! tree's `target/fmu/`: for the built-in geometry, left side and default
-//! identifier that is run and its FMUs copied, with a warning that they
-//! hold the repository's `weights/`, not the run's; anything else is
-//! refused, since its FMUs would model another suspension.
+//! --platforms LIST`; it validates every file by instantiating the models
+//! on them and names the file at fault.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 
 use anyhow::Context;
-use wishbone::physics::params::DEFAULT_JSON;
+use wishbone::fmi::model::Model;
+use wishbone::narx::fmu::NarxFmu;
 
 /// The model identifiers' default prefix: `WishboneNarx`, `WishbonePhysics`.
 pub const DEFAULT_IDENTIFIER: &str = "Wishbone";
@@ -45,8 +41,8 @@ impl Side {
 /// What to package.
 pub struct Request<'a> {
     pub geometry: &'a Path,
-    /// Holds `a_wc.json`, `q_lca.json` and `envelope.json`, the names the
-    /// NARX FMU reads them by.
+    /// Holds the networks and `envelope.json` under the names of the
+    /// repository's `weights/` ([`weights_stem`]).
     pub weights: &'a Path,
     pub identifier: &'a str,
     pub side: Side,
@@ -63,60 +59,30 @@ pub fn fmu_files(dir: &Path, identifier: &str) -> Vec<PathBuf> {
 }
 
 pub fn run(req: &Request) -> anyhow::Result<()> {
-    let help = fmu_build()
-        .arg("--help")
-        .stderr(Stdio::inherit())
-        .output()
-        .context("running fmu-build --help")?;
-    if String::from_utf8_lossy(&help.stdout).contains("--weights") {
-        let mut command = fmu_build();
-        command
-            .arg("--geometry")
-            .arg(req.geometry)
-            .arg("--weights")
-            .arg(req.weights)
-            .args(["--identifier", req.identifier, "--side", req.side.name()])
-            .args(["--platforms", req.platforms])
-            .arg("--out")
-            .arg(req.out);
-        return status(command);
-    }
-    let geometry = std::fs::read_to_string(req.geometry)
-        .with_context(|| format!("reading {}", req.geometry.display()))?;
-    let mut refused = Vec::new();
-    if geometry != DEFAULT_JSON {
-        refused.push(format!("--geometry {}", req.geometry.display()));
-    }
-    if req.side != Side::Left {
-        refused.push(format!("--side {}", req.side.name()));
-    }
-    if req.identifier != DEFAULT_IDENTIFIER {
-        refused.push(format!("--identifier {}", req.identifier));
-    }
-    anyhow::ensure!(
-        refused.is_empty(),
-        "this fmu-build has no --geometry, --weights, --identifier, --side or --out: it packages \
-         only the repository's own suspension, so it cannot package {}",
-        refused.join(", ")
-    );
-    eprintln!(
-        "pipeline: warning: this fmu-build has no --weights: the FMUs in {} hold the \
-         repository's weights/, not {}",
-        req.out.display(),
-        req.weights.display()
-    );
     let mut command = fmu_build();
-    command.args(["--platforms", req.platforms]);
-    status(command)?;
-    let built = Path::new(SOURCE_ROOT).join("target").join("fmu");
-    for (from, to) in fmu_files(&built, DEFAULT_IDENTIFIER)
+    command
+        .arg("--geometry")
+        .arg(req.geometry)
+        .arg("--weights")
+        .arg(req.weights)
+        .args(["--identifier", req.identifier, "--side", req.side.name()])
+        .args(["--platforms", req.platforms])
+        .arg("--out")
+        .arg(req.out);
+    status(command)
+}
+
+/// The stem of the file in a weights directory that the NARX FMU's
+/// resource `<resource>.json` is packaged from (`a_wc` comes from
+/// `a_wc_s_rack`): the FMU's own resource table, which the packager reads
+/// too.
+pub fn weights_stem(resource: &str) -> anyhow::Result<&'static str> {
+    let name = format!("{resource}.json");
+    NarxFmu::RESOURCES
         .iter()
-        .zip(fmu_files(req.out, DEFAULT_IDENTIFIER))
-    {
-        std::fs::copy(from, &to)
-            .with_context(|| format!("copying {} to {}", from.display(), to.display()))?;
-    }
-    Ok(())
+        .find(|r| r.name == name)
+        .and_then(|r| r.source.strip_prefix("weights/")?.strip_suffix(".json"))
+        .with_context(|| format!("the NARX FMU has no resource {name} from weights/"))
 }
 
 /// `fmu-build` beside this binary, or through cargo in the source tree.
