@@ -3,25 +3,33 @@
 //! 240 s, 1 kHz synthetic series of the racetrack's shape (168k training
 //! steps after the 70/15/15 division).
 //!
-//! - `epoch/open_loop`, `epoch/closed_loop`: one trainbr epoch's heavy
-//!   part — normal equations, eigendecomposition, one mu trial.
-//! - `gram/p203`: the Gram accumulation alone, the closed-loop rows of
-//!   the a_wc network (`P = 203`), throughput in flops (`dim^2` per row:
-//!   the upper triangle's multiply-adds).
+//! - `epoch/{open,closed}_loop_{f64,f32}`: one trainbr epoch's heavy
+//!   part — normal equations (Gram in f64 or f32), eigendecomposition, one
+//!   mu trial.
+//! - `gram/p203_{f64,f32}_{avx512,avx2}`: the Gram accumulation alone on
+//!   each precision and instruction set this CPU has (the portable kernel
+//!   is left out: on x86 it only runs without FMA), the closed-loop rows
+//!   of the a_wc network (`P = 203`), throughput in elements (`dim^2` per
+//!   row: twice the upper triangle's multiply-adds).
+//! - `gram_cpu/*`, `epoch_cpu/closed_loop_*`: the same on a one-thread
+//!   pool, timed in process CPU time (`CLOCK_PROCESS_CPUTIME_ID`, through
+//!   `iter_custom`): the work itself, nearly independent of other
+//!   processes on a loaded machine, where the wall-clock groups are not.
 //! - `step/closed_loop_*`: one 1 ms closed-loop inference step, the
 //!   hand-written loops against the same step through nalgebra `gemv`.
-//! - full training (one restart, 100 OL + 100 CL epochs), timed once
-//!   after the criterion groups (skip with `NARX_BENCH_FULL=0`).
+//! - full training (one restart, 100 OL + 100 CL epochs), timed once per
+//!   Gram precision after the criterion groups (skip with
+//!   `NARX_BENCH_FULL=0`).
 
 use std::hint::black_box;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 use criterion::{criterion_group, Criterion, Throughput};
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use wishbone::narx::division::{divideblock, Division};
-use wishbone::narx::gram::gram;
+use wishbone::narx::gram::{gram_on, Isa, Precision};
 use wishbone::narx::init::initnw;
 use wishbone::narx::jacobian::{closed_loop_normal, open_loop_normal};
 use wishbone::narx::mapminmax::MapMinMax;
@@ -65,49 +73,121 @@ fn epochs(c: &mut Criterion) {
     assert_eq!(d.train.len(), 167_998);
     let mut g = c.benchmark_group("epoch");
     g.sample_size(10);
-    g.bench_function("open_loop", |b| {
-        b.iter(|| {
-            let n = open_loop_normal(&net, &s, d.train.clone());
-            let e = SymmetricEigen::new(n.jtj);
-            black_box((
-                e.eigenvalues[0],
-                sse(&net, &s, d.start, d.train.clone(), Loop::Open),
-            ))
-        })
-    });
-    g.bench_function("closed_loop", |b| {
-        b.iter(|| {
-            let n = closed_loop_normal(&net, &s, d.start, d.train.clone());
-            let e = SymmetricEigen::new(n.jtj);
-            black_box((
-                e.eigenvalues[0],
-                sse(&net, &s, d.start, d.train.clone(), Loop::Closed),
-            ))
-        })
-    });
+    for precision in [Precision::F64, Precision::F32] {
+        g.bench_function(format!("open_loop_{}", precision.name()), |b| {
+            b.iter(|| {
+                let n = open_loop_normal(&net, &s, d.train.clone(), precision);
+                let e = SymmetricEigen::new(n.jtj);
+                black_box((
+                    e.eigenvalues[0],
+                    sse(&net, &s, d.start, d.train.clone(), Loop::Open),
+                ))
+            })
+        });
+        g.bench_function(format!("closed_loop_{}", precision.name()), |b| {
+            b.iter(|| {
+                let n = closed_loop_normal(&net, &s, d.start, d.train.clone(), precision);
+                let e = SymmetricEigen::new(n.jtj);
+                black_box((
+                    e.eigenvalues[0],
+                    sse(&net, &s, d.start, d.train.clone(), Loop::Closed),
+                ))
+            })
+        });
+    }
+    g.finish();
+}
+
+/// CPU time of the whole process so far.
+fn cpu_time() -> Duration {
+    let mut t = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: `t` is a valid timespec to write.
+    let rc = unsafe { libc::clock_gettime(libc::CLOCK_PROCESS_CPUTIME_ID, &mut t) };
+    assert_eq!(rc, 0, "clock_gettime");
+    Duration::new(t.tv_sec as u64, t.tv_nsec as u32)
+}
+
+/// `f` on a one-thread pool, `iters` times, in CPU time.
+fn cpu_iters(pool: &rayon::ThreadPool, iters: u64, mut f: impl FnMut() + Send) -> Duration {
+    pool.install(|| {
+        let t0 = cpu_time();
+        for _ in 0..iters {
+            f();
+        }
+        cpu_time() - t0
+    })
+}
+
+fn one_thread() -> rayon::ThreadPool {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .expect("thread pool")
+}
+
+fn epochs_cpu(c: &mut Criterion) {
+    let (s, d, net, _) = setup();
+    let pool = one_thread();
+    let mut g = c.benchmark_group("epoch_cpu");
+    g.sample_size(10);
+    for precision in [Precision::F64, Precision::F32] {
+        g.bench_function(format!("closed_loop_{}", precision.name()), |b| {
+            b.iter_custom(|iters| {
+                cpu_iters(&pool, iters, || {
+                    let n = closed_loop_normal(&net, &s, d.start, d.train.clone(), precision);
+                    let e = SymmetricEigen::new(n.jtj);
+                    black_box((
+                        e.eigenvalues[0],
+                        sse(&net, &s, d.start, d.train.clone(), Loop::Closed),
+                    ));
+                })
+            })
+        });
+    }
     g.finish();
 }
 
 fn gram_alone(c: &mut Criterion) {
     let (dim, rows) = (203, 49_152);
     // 1024 distinct rows (1.7 MB) reused: the producer stays cheap.
-    let pool: Vec<f64> = (0..1024 * dim).map(|i| (i as f64 * 0.37).sin()).collect();
+    let rows_pool: Vec<f64> = (0..1024 * dim).map(|i| (i as f64 * 0.37).sin()).collect();
+    let run = |isa, precision| {
+        let mut r = 0;
+        let m = gram_on(isa, dim, precision, |block| {
+            while r < rows && block.room() > 0 {
+                let o = (r % 1024) * dim;
+                block.push(&rows_pool[o..o + dim]);
+                r += 1;
+            }
+        });
+        black_box(m[(0, 0)]);
+    };
+    let paths: Vec<(Isa, Precision)> = [Isa::Avx512, Isa::Avx2]
+        .into_iter()
+        .filter(|i| i.available())
+        .flat_map(|i| [(i, Precision::F64), (i, Precision::F32)])
+        .collect();
+    let name =
+        |(isa, precision): (Isa, Precision)| format!("p203_{}_{}", precision.name(), isa.name());
     let mut g = c.benchmark_group("gram");
     g.sample_size(20);
     g.throughput(Throughput::Elements((rows * dim * dim) as u64));
-    g.bench_function("p203", |b| {
-        b.iter(|| {
-            let mut r = 0;
-            let m = gram(dim, |block| {
-                while r < rows && block.room() > 0 {
-                    let o = (r % 1024) * dim;
-                    block.push(&pool[o..o + dim]);
-                    r += 1;
-                }
-            });
-            black_box(m[(0, 0)])
-        })
-    });
+    for &path in &paths {
+        g.bench_function(name(path), |b| b.iter(|| run(path.0, path.1)));
+    }
+    g.finish();
+    let pool = one_thread();
+    let mut g = c.benchmark_group("gram_cpu");
+    g.sample_size(20);
+    g.throughput(Throughput::Elements((rows * dim * dim) as u64));
+    for &path in &paths {
+        g.bench_function(name(path), |b| {
+            b.iter_custom(|iters| cpu_iters(&pool, iters, || run(path.0, path.1)))
+        });
+    }
     g.finish();
 }
 
@@ -200,17 +280,19 @@ fn step(c: &mut Criterion) {
     g.finish();
 }
 
-fn full_training() {
+fn full_training(gram: Precision) {
     let (_, _, _, data) = setup();
     let opts = ProcedureOptions {
         restarts: 1,
+        gram,
         ..ProcedureOptions::thesis()
     };
     let clock = Instant::now();
     let t = run(&data, &opts, &|_| {}).expect("training");
     let r = &t.report;
     println!(
-        "full training a_wc (1 restart, {} OL + {} CL epochs, {} threads): {:.1} s wall (OL {:.1} s, CL {:.1} s; stops {:?} / {:?}); CL test nMAE {:.4}, gamma {:?}",
+        "full training a_wc, {} Gram (1 restart, {} OL + {} CL epochs, {} threads): {:.1} s wall (OL {:.1} s, CL {:.1} s; stops {:?} / {:?}); CL test MSE {:.4e}, nMAE {:.4}, gamma {:?}",
+        gram.name(),
         r.epochs_ol,
         r.epochs_cl,
         rayon::current_num_threads(),
@@ -219,17 +301,19 @@ fn full_training() {
         r.time_cl_s,
         r.stop_ol,
         r.stop_cl,
+        r.mse_test_cl,
         r.nmae_overall,
         r.effective_parameters
     );
 }
 
-criterion_group!(benches, step, gram_alone, epochs);
+criterion_group!(benches, step, gram_alone, epochs, epochs_cpu);
 
 fn main() {
     benches();
     Criterion::default().configure_from_args().final_summary();
     if std::env::var("NARX_BENCH_FULL").as_deref() != Ok("0") {
-        full_training();
+        full_training(Precision::F64);
+        full_training(Precision::F32);
     }
 }

@@ -5,6 +5,7 @@
 //! 750 Hz. A closed-loop NARX trained on one realisation must free-run on
 //! an unseen one (other phases).
 
+use wishbone::narx::gram::Precision;
 use wishbone::narx::metrics::Metrics;
 use wishbone::narx::network::Activation;
 use wishbone::narx::procedure::{run, ProcedureOptions, TrainingData};
@@ -41,6 +42,7 @@ fn closed_loop_narx_free_runs_bouc_wen_hysteresis_on_unseen_multisine() {
         seed: 1,
         time_limit: None,
         cl_candidates: None,
+        gram: Precision::default(),
     };
     let trained = run(&data, &opts, &|_| {}).expect("training");
     let r = &trained.report;

@@ -4,9 +4,12 @@
 use nalgebra::DVector;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use wishbone::narx::gram::Precision;
 use wishbone::narx::init::initnw;
 use wishbone::narx::jacobian::{closed_loop_normal, dense_jacobian, open_loop_normal};
+use wishbone::narx::mapminmax::MapMinMax;
 use wishbone::narx::network::{Activation, Architecture, Narx, Series};
+use wishbone::narx::synthetic::hub_like;
 
 fn problem(activation: Activation, len: usize) -> (Narx, Series) {
     let arch = Architecture {
@@ -122,17 +125,69 @@ fn check_normal_equations(recurrent: bool) {
     );
     let want_jtj = j.transpose() * &j;
     let want_jte = j.transpose() * &e;
-    let got = if recurrent {
-        closed_loop_normal(&net, &s, start, range.clone())
-    } else {
-        open_loop_normal(&net, &s, range.clone())
+    // f32 Gram: products rounded to 6e-8, block sums of 256 in f32; the
+    // gradient and the error stay f64.
+    for (precision, tol) in [(Precision::F64, 1e-12), (Precision::F32, 2e-6)] {
+        let got = if recurrent {
+            closed_loop_normal(&net, &s, start, range.clone(), precision)
+        } else {
+            open_loop_normal(&net, &s, range.clone(), precision)
+        };
+        let rel_jtj = (&got.jtj - &want_jtj).abs().max() / want_jtj.abs().max();
+        let rel_jte = (&got.jte - &want_jte).abs().max() / want_jte.abs().max();
+        assert!(
+            rel_jtj < tol,
+            "{precision:?} JtJ relative error {rel_jtj:e}"
+        );
+        assert!(
+            rel_jte < 1e-12,
+            "{precision:?} Jte relative error {rel_jte:e}"
+        );
+        assert!((got.sse - e.norm_squared()).abs() < 1e-10 * e.norm_squared());
+        assert_eq!(got.n_errors, e.len());
+    }
+}
+
+/// The f32 Gram on the closed-loop Jacobian of the a_wc network (`P = 203`,
+/// 60 s of the racetrack-shaped synthetic series, 180 000 rows): every
+/// entry within `2e-7` of its exact value relative to its row's diagonal
+/// scale `sqrt(G_ii G_jj)`, and the largest error below `1e-7` of the
+/// largest entry.
+#[test]
+fn f32_gram_is_close_on_the_a_wc_closed_loop_jacobian() {
+    let arch = Architecture {
+        n_inputs: 6,
+        n_outputs: 3,
+        hidden: 5,
+        n_u: 3,
+        n_y: 4,
+        activation: Activation::Logsig,
     };
-    let rel_jtj = (&got.jtj - &want_jtj).abs().max() / want_jtj.abs().max();
-    let rel_jte = (&got.jte - &want_jte).abs().max() / want_jte.abs().max();
-    assert!(rel_jtj < 1e-12, "JtJ relative error {rel_jtj:e}");
-    assert!(rel_jte < 1e-12, "Jte relative error {rel_jte:e}");
-    assert!((got.sse - e.norm_squared()).abs() < 1e-10 * e.norm_squared());
-    assert_eq!(got.n_errors, e.len());
+    let (u, y) = hub_like(60.0, 1);
+    let s = Series {
+        u: MapMinMax::fit(&u, 6).apply_all(&u),
+        y: MapMinMax::fit(&y, 3).apply_all(&y),
+        n_inputs: 6,
+        n_outputs: 3,
+    };
+    let net = initnw(arch, &mut ChaCha8Rng::seed_from_u64(1));
+    let range = arch.max_delay()..s.len();
+    let exact = closed_loop_normal(&net, &s, range.start, range.clone(), Precision::F64);
+    let fast = closed_loop_normal(&net, &s, range.start, range.clone(), Precision::F32);
+    assert_eq!(exact.jte, fast.jte);
+    let (g, f) = (&exact.jtj, &fast.jtj);
+    let p = arch.n_params();
+    let mut worst_scaled: f64 = 0.0;
+    for i in 0..p {
+        for j in 0..p {
+            let scale = (g[(i, i)] * g[(j, j)]).sqrt();
+            worst_scaled = worst_scaled.max((f[(i, j)] - g[(i, j)]).abs() / scale);
+        }
+    }
+    let rel = (f - g).abs().max() / g.abs().max();
+    eprintln!("f32 Gram, a_wc closed loop: {rel:.1e} of the largest entry, {worst_scaled:.1e} of sqrt(G_ii G_jj)");
+    assert!(worst_scaled < 2e-7, "scaled error {worst_scaled:e}");
+    assert!(rel < 1e-7, "relative error {rel:e}");
 }
 
 #[test]

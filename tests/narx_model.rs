@@ -4,6 +4,7 @@
 
 use std::path::Path;
 
+use wishbone::narx::gram::Precision;
 use wishbone::narx::network::Activation;
 use wishbone::narx::procedure::{run, ProcedureOptions, Trained, TrainingData};
 use wishbone::narx::synthetic::hub_like;
@@ -32,6 +33,7 @@ fn small_training() -> (TrainingData, ProcedureOptions) {
         seed: 5,
         time_limit: None,
         cl_candidates: None,
+        gram: Precision::default(),
     };
     (data, opts)
 }

@@ -6,6 +6,7 @@ use nalgebra::{DMatrix, DVector};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use wishbone::narx::division::divideblock;
+use wishbone::narx::gram::Precision;
 use wishbone::narx::init::initnw;
 use wishbone::narx::jacobian::open_loop_normal;
 use wishbone::narx::mapminmax::MapMinMax;
@@ -60,7 +61,7 @@ fn first_trainbr_step_equals_direct_solve_of_regularised_normal_equations() {
     let e_d = sse(&net0, &s, d.start, d.train.clone(), Loop::Open);
     let e_w = w0.norm_squared();
     let (gamma, beta, alpha, mu) = (p, (n - p) / (2.0 * e_d), p / (2.0 * e_w), 0.005);
-    let nrm = open_loop_normal(&net0, &s, d.train.clone());
+    let nrm = open_loop_normal(&net0, &s, d.train.clone(), Precision::default());
     let np = net0.arch.n_params();
     let a = &nrm.jtj * beta + DMatrix::identity(np, np) * (mu + alpha);
     let dw = a.lu().solve(&(&nrm.jte * beta - &w0 * alpha)).unwrap();

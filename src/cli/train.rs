@@ -7,6 +7,7 @@ use std::time::Duration;
 use anyhow::Context;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
+use wishbone::narx::gram::Precision;
 use wishbone::narx::network::Activation;
 use wishbone::narx::procedure::{self, Event, Phase, ProcedureOptions, Report};
 use wishbone::narx::train::Algorithm;
@@ -52,6 +53,11 @@ pub struct TrainArgs {
     /// thesis).
     #[arg(long = "cl-candidates")]
     pub cl_candidates: Option<usize>,
+    /// Arithmetic of the Gram J^T J: f32 (products in f32, sums in f64
+    /// across blocks of 256 rows: about twice as fast) or f64 (exact).
+    /// The gradient J^T e is f64 either way.
+    #[arg(long, default_value = "f32")]
+    pub gram: Precision,
     /// Weights file to write (default `weights/<output>.json`).
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -75,6 +81,7 @@ pub fn run(args: TrainArgs) -> anyhow::Result<()> {
         seed: args.seed,
         time_limit: args.time_limit.map(Duration::from_secs_f64),
         cl_candidates: args.cl_candidates,
+        gram: args.gram,
     };
     eprintln!(
         "training {} ({} samples, {} inputs -> {} outputs), N = {}, n_u = {}, n_y = {}, {} restarts",

@@ -465,7 +465,7 @@ impl Model for NarxFmu {
 
     fn deserialize(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
         let bad = |what: &str| ModelError::State(format!("WishboneNarx state: {what}"));
-        if bytes.len() % 8 != 0 {
+        if !bytes.len().is_multiple_of(8) {
             return Err(bad("length is not a whole number of f64 fields"));
         }
         let values: Vec<f64> = bytes

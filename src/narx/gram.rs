@@ -3,45 +3,104 @@
 //! 800 MB).
 //!
 //! A producer fills blocks of [`BLOCK`] rows, written straight into
-//! panels of 4 entries (see [`kernel`]); each block is folded into the
-//! upper triangle of `G`, one rayon task per 4-column strip. Producing the
-//! next block overlaps with folding the current one (`rayon::join` on two
-//! buffers), so the sequential producer and the parallel fold share both
-//! cores.
+//! panels of one 64-byte line per row (see [`kernel`]); each block is
+//! folded into the upper triangle of `G`, one rayon task per panel-wide
+//! column strip. Producing the next block overlaps with folding the
+//! current one (`rayon::join` on two buffers), so the sequential producer
+//! and the parallel fold share both cores.
+//!
+//! Two precisions ([`Precision`]): exact f64 products, or f32 products
+//! summed in f32 over one block (at most [`BLOCK`] rows) and in f64 across
+//! blocks — twice the SIMD width. The gradient `J^T e` is always summed in
+//! f64 by the callers; only the curvature `J^T J` is rounded, which the
+//! Levenberg–Marquardt damping `mu I` (and trainbr's `alpha I`) absorbs.
 //!
 //! Determinism: block boundaries depend only on the producer, every entry
 //! of `G` belongs to one strip and is summed in the same order whichever
-//! thread runs it, so the result is bit-identical on 1 or 2 threads.
+//! thread runs it, and the kernels of one precision give the same bits on
+//! every instruction set, so the result is bit-identical on 1 or 2
+//! threads and on any CPU.
 
 mod kernel;
 
-use kernel::{update, Quad};
+pub use kernel::Isa;
+use kernel::{update_f32, update_f64, Rows, L32, L64};
 use nalgebra::DMatrix;
 use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
 
-/// Rows per block: the packed block of the a_wc network (`P = 203`,
-/// 416 KB) stays in L2 while all its strips are folded.
+/// Rows per block: the packed block of the a_wc network (`P = 223` with
+/// the rack input: 28 f64 panels, 460 KB) stays in L2 while all its strips
+/// are folded.
 pub const BLOCK: usize = 256;
-/// Quads between panels: one more than [`BLOCK`], so the 4 KB-aligned
-/// stride of a row's quads does not map them all to one L1 cache set.
+/// Lines between panels: one more than [`BLOCK`], so the 16 KB stride of
+/// a row's lines does not map them all to one L1 cache set.
 const LD: usize = BLOCK + 1;
-/// Panels of `A` per microkernel call (tile height `4 MR`), see [`kernel`].
-const MR: usize = 2;
+
+/// Arithmetic of the Gram products.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Precision {
+    /// f64 products and sums: the exact trainer.
+    F64,
+    /// f32 products, f32 sums within a block, f64 across blocks.
+    #[default]
+    F32,
+}
+
+impl Precision {
+    pub fn name(self) -> &'static str {
+        match self {
+            Precision::F64 => "f64",
+            Precision::F32 => "f32",
+        }
+    }
+
+    /// Entries per panel (one 64-byte line).
+    fn width(self) -> usize {
+        match self {
+            Precision::F64 => 8,
+            Precision::F32 => 16,
+        }
+    }
+}
+
+impl std::str::FromStr for Precision {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "f64" => Ok(Precision::F64),
+            "f32" => Ok(Precision::F32),
+            other => Err(format!("unknown Gram precision `{other}` (f64 or f32)")),
+        }
+    }
+}
+
+/// Packed panels: entries `w q..w q + w` of row `r` at line `q LD + r`,
+/// zero-padded.
+enum Packed {
+    F64(Vec<L64>),
+    F32(Vec<L32>),
+}
 
 /// Rows being collected for one fold.
 pub struct Block {
     dim: usize,
     len: usize,
-    /// Entries `4q..4q+4` of row `r` at quad `q LD + r`, zero-padded.
-    packed: Vec<Quad>,
+    packed: Packed,
 }
 
 impl Block {
-    fn new(dim: usize) -> Self {
+    fn new(dim: usize, precision: Precision) -> Self {
+        let lines = LD * dim.div_ceil(precision.width());
+        let packed = match precision {
+            Precision::F64 => Packed::F64(vec![L64::default(); lines]),
+            Precision::F32 => Packed::F32(vec![L32::default(); lines]),
+        };
         Self {
             dim,
             len: 0,
-            packed: vec![Quad::default(); LD * dim.div_ceil(4)],
+            packed,
         }
     }
 
@@ -56,53 +115,81 @@ impl Block {
         assert!(self.len < BLOCK && row.len() == self.dim, "Gram block row");
         let r = self.len;
         self.len += 1;
-        let mut quads = row.chunks_exact(4);
-        for (q, v) in (&mut quads).enumerate() {
-            self.packed[q * LD + r] = Quad(v.try_into().expect("4 entries"));
+        match &mut self.packed {
+            Packed::F64(p) => {
+                for (q, v) in row.chunks(8).enumerate() {
+                    let line = &mut p[q * LD + r].0;
+                    line[..v.len()].copy_from_slice(v);
+                    line[v.len()..].fill(0.0);
+                }
+            }
+            Packed::F32(p) => {
+                for (q, v) in row.chunks(16).enumerate() {
+                    let line = &mut p[q * LD + r].0;
+                    for (d, s) in line.iter_mut().zip(v) {
+                        *d = *s as f32;
+                    }
+                    line[v.len()..].fill(0.0);
+                }
+            }
         }
-        let rest = quads.remainder();
-        if !rest.is_empty() {
-            let mut last = [0.0; 4];
-            last[..rest.len()].copy_from_slice(rest);
-            self.packed[(self.dim / 4) * LD + r] = Quad(last);
-        }
+    }
+}
+
+/// Panels `g..` against panel `t` of the first `n` rows.
+fn rows<L>(p: &[L], g: usize, t: usize, n: usize) -> Rows<'_, L> {
+    Rows {
+        a: &p[g * LD..],
+        ld: LD,
+        b: &p[t * LD..],
+        n,
     }
 }
 
 /// The upper triangle of `G` as column strips: strip `t` holds columns
-/// `4t..4t+4`, column-major in quads (rows `0..4 (t + 1)` used).
+/// `w t..w t + w`, column `j` at `j ld..j ld + ld` (`ld = w panels`, rows
+/// `0..w (t + 1)` used).
 struct Strips {
     dim: usize,
+    width: usize,
     panels: usize,
-    c: Vec<Quad>,
+    isa: Isa,
+    c: Vec<f64>,
 }
 
 impl Strips {
-    fn new(dim: usize) -> Self {
-        let panels = dim.div_ceil(4);
+    fn new(dim: usize, precision: Precision, isa: Isa) -> Self {
+        let width = precision.width();
+        let panels = dim.div_ceil(width);
         Self {
             dim,
+            width,
             panels,
-            c: vec![Quad::default(); 4 * panels * panels],
+            isa,
+            c: vec![0.0; width * width * panels * panels],
         }
     }
 
+    fn ldc(&self) -> usize {
+        self.width * self.panels
+    }
+
     fn fold(&mut self, b: &Block) {
-        let (q, n) = (self.panels, b.len);
+        let n = b.len;
         if n == 0 {
             return;
         }
-        let a = &b.packed;
+        let (w, ldc, isa) = (self.width, self.ldc(), self.isa);
+        let mr = isa.tile_panels();
         self.c
-            .par_chunks_mut(4 * q)
+            .par_chunks_mut(w * ldc)
             .enumerate()
             .for_each(|(t, strip)| {
-                let right = &a[t * LD..];
-                for g in (0..=t).step_by(MR) {
-                    let (left, c) = (&a[g * LD..], &mut strip[g..]);
-                    match (t + 1 - g).min(MR) {
-                        1 => update::<1>(left, LD, right, n, c, q),
-                        _ => update::<MR>(left, LD, right, n, c, q),
+                for g in (0..=t).step_by(mr) {
+                    let (m, c) = ((t + 1 - g).min(mr), &mut strip[g * w..]);
+                    match &b.packed {
+                        Packed::F64(p) => update_f64(isa, m, rows(p, g, t, n), c, ldc),
+                        Packed::F32(p) => update_f32(isa, m, rows(p, g, t, n), c, ldc),
                     }
                 }
             });
@@ -110,27 +197,39 @@ impl Strips {
 
     /// The full symmetric `dim x dim` matrix.
     fn finish(self) -> DMatrix<f64> {
-        let q = self.panels;
+        let (w, ldc) = (self.width, self.ldc());
         let mut g = DMatrix::zeros(self.dim, self.dim);
         for c in 0..self.dim {
-            let col = &self.c[(c / 4) * 4 * q + (c % 4) * q..];
+            let col = &self.c[(c / w) * w * ldc + (c % w) * ldc..];
             for r in 0..=c {
-                let v = col[r / 4].0[r % 4];
-                g[(r, c)] = v;
-                g[(c, r)] = v;
+                g[(r, c)] = col[r];
+                g[(c, r)] = col[r];
             }
         }
         g
     }
 }
 
-/// `sum_r v_r v_r^T` (`dim x dim`) over the rows `fill` pushes: each call
-/// pushes rows into an empty [`Block`] while it has rows and room, and a
-/// call that pushes none ends the sum. `fill` runs on one thread at a
-/// time, in order, concurrently with folding the previous block.
-pub fn gram(dim: usize, mut fill: impl FnMut(&mut Block) + Send) -> DMatrix<f64> {
-    let mut strips = Strips::new(dim);
-    let (mut cur, mut next) = (Block::new(dim), Block::new(dim));
+/// `sum_r v_r v_r^T` (`dim x dim`) over the rows `fill` pushes, in
+/// `precision` on the widest kernels of this CPU ([`Isa::detect`]): each
+/// call pushes rows into an empty [`Block`] while it has rows and room,
+/// and a call that pushes none ends the sum. `fill` runs on one thread at
+/// a time, in order, concurrently with folding the previous block.
+pub fn gram(dim: usize, precision: Precision, fill: impl FnMut(&mut Block) + Send) -> DMatrix<f64> {
+    gram_on(Isa::detect(), dim, precision, fill)
+}
+
+/// [`gram`] on the kernels of `isa` (which must be available: benchmarks
+/// and tests compare the instruction sets).
+pub fn gram_on(
+    isa: Isa,
+    dim: usize,
+    precision: Precision,
+    mut fill: impl FnMut(&mut Block) + Send,
+) -> DMatrix<f64> {
+    assert!(isa.available(), "{} kernels on this CPU", isa.name());
+    let mut strips = Strips::new(dim, precision, isa);
+    let (mut cur, mut next) = (Block::new(dim, precision), Block::new(dim, precision));
     fill(&mut cur);
     while cur.len > 0 && dim > 0 {
         rayon::join(
@@ -149,50 +248,87 @@ pub fn gram(dim: usize, mut fill: impl FnMut(&mut Block) + Send) -> DMatrix<f64>
 mod tests {
     use super::*;
 
-    fn check(dim: usize, rows: usize) {
-        let v: Vec<f64> = (0..rows * dim)
+    fn rows(dim: usize, rows: usize) -> Vec<f64> {
+        (0..rows * dim)
             .map(|i| ((i * 7919 % 1013) as f64 / 1013.0) - 0.5)
-            .collect();
+            .collect()
+    }
+
+    fn run(isa: Isa, precision: Precision, dim: usize, v: &[f64]) -> DMatrix<f64> {
         let mut r = 0;
-        let got = gram(dim, |b| {
-            while r < rows && b.room() > 0 {
+        let n = v.len() / dim.max(1);
+        gram_on(isa, dim, precision, |b| {
+            while r < n && b.room() > 0 {
                 b.push(&v[r * dim..(r + 1) * dim]);
                 r += 1;
             }
-        });
-        let m = DMatrix::from_row_slice(rows, dim, &v);
-        let want = m.transpose() * &m;
-        let err = (&got - &want).abs().max();
-        assert!(err <= 1e-9 * want.abs().max(), "dim {dim}: max error {err}");
+        })
+    }
+
+    fn isas() -> impl Iterator<Item = Isa> {
+        [Isa::Avx512, Isa::Avx2, Isa::Portable]
+            .into_iter()
+            .filter(|i| i.available())
+    }
+
+    /// f64 to rounding; f32 to its stated tolerance, `4e-6` of the largest
+    /// entry (f32 rounds each product to `6e-8`; a block sums 256).
+    #[test]
+    fn blocked_gram_equals_dense_product() {
+        for dim in [1, 4, 5, 12, 17, 37, 203] {
+            let v = rows(dim, 2 * BLOCK + 123);
+            let m = DMatrix::from_row_slice(2 * BLOCK + 123, dim, &v);
+            let want = m.transpose() * &m;
+            for isa in isas() {
+                for (precision, tol) in [(Precision::F64, 1e-13), (Precision::F32, 4e-6)] {
+                    let got = run(isa, precision, dim, &v);
+                    let err = (&got - &want).abs().max() / want.abs().max();
+                    assert!(
+                        err <= tol,
+                        "dim {dim} {} {}: relative error {err:e}",
+                        isa.name(),
+                        precision.name()
+                    );
+                }
+            }
+        }
+        assert_eq!(
+            run(Isa::detect(), Precision::F32, 7, &[]),
+            DMatrix::zeros(7, 7)
+        );
     }
 
     #[test]
-    fn blocked_gram_equals_dense_product() {
-        for dim in [1, 4, 5, 12, 37, 203] {
-            check(dim, 2 * BLOCK + 123);
+    fn every_instruction_set_gives_the_same_bits() {
+        let (dim, n) = (203, 3 * BLOCK + 5);
+        let v: Vec<f64> = (0..n * dim).map(|i| (i as f64 * 0.37).sin()).collect();
+        for precision in [Precision::F64, Precision::F32] {
+            let want = run(Isa::Portable, precision, dim, &v);
+            for isa in isas() {
+                assert_eq!(
+                    run(isa, precision, dim, &v),
+                    want,
+                    "{} {}",
+                    isa.name(),
+                    precision.name()
+                );
+            }
         }
-        check(7, 0);
     }
 
     #[test]
     fn gram_is_identical_on_one_and_two_threads() {
-        let (dim, rows) = (203, 3 * BLOCK + 5);
-        let v: Vec<f64> = (0..rows * dim).map(|i| (i as f64 * 0.37).sin()).collect();
-        let run = |threads| {
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(threads)
-                .build()
-                .unwrap();
-            let mut r = 0;
-            pool.install(|| {
-                gram(dim, |b| {
-                    while r < rows && b.room() > 0 {
-                        b.push(&v[r * dim..(r + 1) * dim]);
-                        r += 1;
-                    }
-                })
-            })
-        };
-        assert_eq!(run(1), run(2));
+        let (dim, n) = (203, 3 * BLOCK + 5);
+        let v: Vec<f64> = (0..n * dim).map(|i| (i as f64 * 0.37).sin()).collect();
+        for precision in [Precision::F64, Precision::F32] {
+            let on = |threads| {
+                let pool = rayon::ThreadPoolBuilder::new()
+                    .num_threads(threads)
+                    .build()
+                    .unwrap();
+                pool.install(|| run(Isa::detect(), precision, dim, &v))
+            };
+            assert_eq!(on(1), on(2), "{}", precision.name());
+        }
     }
 }

@@ -20,7 +20,7 @@ use std::ops::Range;
 
 use nalgebra::{DMatrix, DVector};
 
-use super::gram::{gram, BLOCK};
+use super::gram::{gram, Precision, BLOCK};
 use super::network::{Narx, Series};
 use super::rtrl::Sensitivities;
 
@@ -38,8 +38,13 @@ pub struct Normal {
 }
 
 /// Open-loop normal equations over the time steps `range`
-/// (`range.start >= max_delay`).
-pub fn open_loop_normal(net: &Narx, series: &Series, range: Range<usize>) -> Normal {
+/// (`range.start >= max_delay`), `J^T J` in `precision`.
+pub fn open_loop_normal(
+    net: &Narx,
+    series: &Series,
+    range: Range<usize>,
+    precision: Precision,
+) -> Normal {
     let a = net.arch;
     let (n, ny, r) = (a.hidden, a.n_outputs, a.regressor_len());
     let rs = r + 1;
@@ -54,7 +59,7 @@ pub fn open_loop_normal(net: &Narx, series: &Series, range: Range<usize>) -> Nor
     let mut v = vec![0.0; q];
     let mut sse = 0.0;
     let mut steps = range.clone();
-    let m = gram(q, |block| {
+    let m = gram(q, precision, |block| {
         while block.room() > 0 {
             let Some(k) = steps.next() else { return };
             net.regressor(series, &series.y, k, &mut x);
@@ -135,12 +140,13 @@ pub fn open_loop_normal(net: &Narx, series: &Series, range: Range<usize>) -> Nor
 
 /// Closed-loop normal equations: the loop runs freely from `start`
 /// (delay states before it are targets) and the error terms of the time
-/// steps `range` (`range.start >= start`) enter.
+/// steps `range` (`range.start >= start`) enter; `J^T J` in `precision`.
 pub fn closed_loop_normal(
     net: &Narx,
     series: &Series,
     start: usize,
     range: Range<usize>,
+    precision: Precision,
 ) -> Normal {
     let p = net.arch.n_params();
     let ny = net.arch.n_outputs;
@@ -149,7 +155,7 @@ pub fn closed_loop_normal(
     // A step's rows go into one block.
     assert!(ny <= BLOCK, "more outputs than Gram block rows");
     let mut steps = Sensitivities::new(net, series, start, range.clone(), true);
-    let jtj = gram(p, |block| {
+    let jtj = gram(p, precision, |block| {
         while block.room() >= ny {
             let Some(step) = steps.next_step() else {
                 return;

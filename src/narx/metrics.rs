@@ -73,7 +73,7 @@ pub mod nan_as_null {
 
 fn check(y: &[f64], t: &[f64], channels: usize) -> usize {
     assert_eq!(y.len(), t.len(), "prediction and target of equal length");
-    assert!(channels > 0 && t.len() % channels == 0 && !t.is_empty());
+    assert!(channels > 0 && t.len().is_multiple_of(channels) && !t.is_empty());
     t.len() / channels
 }
 

@@ -21,6 +21,7 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use super::division::{divideblock, Division};
+use super::gram::Precision;
 use super::init::initnw;
 use super::mapminmax::MapMinMax;
 use super::metrics::Metrics;
@@ -68,6 +69,8 @@ pub struct ProcedureOptions {
     /// closed-loop validation error after open-loop training (`None`: all,
     /// as the thesis). Closed-loop training is 4/5 of the cost.
     pub cl_candidates: Option<usize>,
+    /// Arithmetic of the Gram `J^T J` in both phases.
+    pub gram: Precision,
 }
 
 impl ProcedureOptions {
@@ -86,6 +89,7 @@ impl ProcedureOptions {
             seed: 1,
             time_limit: None,
             cl_candidates: None,
+            gram: Precision::default(),
         }
     }
 }
@@ -302,7 +306,10 @@ pub fn run(
     if opts.restarts == 0 {
         return Err(ProcedureError::NoRestarts);
     }
-    if data.u.len() % nu != 0 || data.y.len() % ny != 0 || data.u.len() / nu != data.y.len() / ny {
+    if !data.u.len().is_multiple_of(nu)
+        || !data.y.len().is_multiple_of(ny)
+        || data.u.len() / nu != data.y.len() / ny
+    {
         return Err(ProcedureError::Shape {
             u: data.u.len(),
             y: data.y.len(),
@@ -332,8 +339,10 @@ pub fn run(
     };
     let mut ol_opts = TrainOptions::new(opts.algorithm, opts.epochs_ol);
     ol_opts.time_limit = opts.time_limit;
+    ol_opts.gram = opts.gram;
     let mut cl_opts = TrainOptions::new(opts.algorithm, opts.epochs_cl);
     cl_opts.time_limit = opts.time_limit;
+    cl_opts.gram = opts.gram;
 
     // Phase 1, every restart: initialise, open-loop training, close the
     // loop and test.

@@ -14,6 +14,7 @@ use std::time::{Duration, Instant};
 use nalgebra::{DVector, SymmetricEigen};
 use serde::{Deserialize, Serialize};
 
+use super::gram::Precision;
 use super::jacobian::{closed_loop_normal, open_loop_normal, Normal};
 use super::network::{Narx, Series};
 
@@ -67,6 +68,8 @@ pub struct TrainOptions {
     /// Validation failures in a row before `trainlm` stops.
     pub max_fail: usize,
     pub time_limit: Option<Duration>,
+    /// Arithmetic of `J^T J` (the gradient `J^T e` is always f64).
+    pub gram: Precision,
 }
 
 impl TrainOptions {
@@ -78,6 +81,7 @@ impl TrainOptions {
             mu_max: 1e10,
             max_fail: 6,
             time_limit: None,
+            gram: Precision::default(),
         }
     }
 }
@@ -129,10 +133,10 @@ pub struct Outcome {
     pub seconds: f64,
 }
 
-fn normal(net: &Narx, win: &Window, mode: Loop) -> Normal {
+fn normal(net: &Narx, win: &Window, mode: Loop, gram: Precision) -> Normal {
     match mode {
-        Loop::Open => open_loop_normal(net, win.series, win.train.clone()),
-        Loop::Closed => closed_loop_normal(net, win.series, win.start, win.train.clone()),
+        Loop::Open => open_loop_normal(net, win.series, win.train.clone(), gram),
+        Loop::Closed => closed_loop_normal(net, win.series, win.start, win.train.clone(), gram),
     }
 }
 
@@ -213,7 +217,7 @@ pub fn train(
         if mu > opts.mu_max {
             break Stop::MaxMu;
         }
-        let nrm = normal(net, win, mode);
+        let nrm = normal(net, win, mode, opts.gram);
         sse_w = nrm.sse;
         let gradient = 2.0 * nrm.jte.norm() / n;
         if !(gradient.is_finite() && nrm.jtj.iter().all(|v| v.is_finite())) {
