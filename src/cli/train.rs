@@ -53,10 +53,11 @@ pub struct TrainArgs {
     /// thesis).
     #[arg(long = "cl-candidates")]
     pub cl_candidates: Option<usize>,
-    /// Arithmetic of the Gram J^T J: f32 (products in f32, sums in f64
-    /// across blocks of 256 rows: about twice as fast) or f64 (exact).
-    /// The gradient J^T e is f64 either way.
-    #[arg(long, default_value = "f32")]
+    /// Arithmetic of the Gram J^T J: f64 (exact) or f32 (products and
+    /// sums over blocks of 256 rows in f32, in f64 across blocks: 30 %
+    /// less CPU per closed-loop epoch, but worse networks on most seeds,
+    /// weights/TRAINER.md). The gradient J^T e is f64 either way.
+    #[arg(long, default_value = "f64")]
     pub gram: Precision,
     /// Weights file to write (default `weights/<output>.json`).
     #[arg(long)]

@@ -9,11 +9,17 @@
 //! current one (`rayon::join` on two buffers), so the sequential producer
 //! and the parallel fold share both cores.
 //!
-//! Two precisions ([`Precision`]): exact f64 products, or f32 products
-//! summed in f32 over one block (at most [`BLOCK`] rows) and in f64 across
-//! blocks — twice the SIMD width. The gradient `J^T e` is always summed in
-//! f64 by the callers; only the curvature `J^T J` is rounded, which the
-//! Levenberg–Marquardt damping `mu I` (and trainbr's `alpha I`) absorbs.
+//! Two precisions ([`Precision`]): exact f64 products (the default), or
+//! f32 products summed in f32 over one block (at most [`BLOCK`] rows) and
+//! in f64 across blocks — twice the SIMD width. The gradient `J^T e` is
+//! always summed in f64 by the callers; only the curvature `J^T J` is
+//! rounded. Measured on the 2-vCPU Xeon (AVX-512, one thread, CPU time):
+//! f64 AVX2 33, f64 AVX-512 53, f32 AVX-512 95 G elements/s; an a_wc
+//! closed-loop epoch 590 ms (f64) against 419 ms (f32). The f32 Gram is
+//! within `3e-8` of the largest entry on the a_wc closed-loop Jacobian,
+//! yet that noise floor lies above trainbr's `alpha / beta`: the effective
+//! parameters come out about 30 lower and the closed-loop test error
+//! worse on most seeds (`weights/TRAINER.md`), so f32 is opt-in.
 //!
 //! Determinism: block boundaries depend only on the producer, every entry
 //! of `G` belongs to one strip and is summed in the same order whichever
@@ -42,9 +48,9 @@ const LD: usize = BLOCK + 1;
 #[serde(rename_all = "lowercase")]
 pub enum Precision {
     /// f64 products and sums: the exact trainer.
+    #[default]
     F64,
     /// f32 products, f32 sums within a block, f64 across blocks.
-    #[default]
     F32,
 }
 
