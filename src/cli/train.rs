@@ -8,6 +8,7 @@ use anyhow::Context;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use serde::{Deserialize, Serialize};
+use wishbone::narx::gram::Precision;
 use wishbone::narx::network::Activation;
 use wishbone::narx::procedure::{
     self, cl_selection, Event, Finished, Opened, Phase, ProcedureOptions, Report, Setup, Trained,
@@ -57,6 +58,12 @@ pub struct TrainArgs {
     /// thesis).
     #[arg(long = "cl-candidates")]
     pub cl_candidates: Option<usize>,
+    /// Arithmetic of the Gram J^T J: f64 (exact) or f32 (products and
+    /// sums over blocks of 256 rows in f32, in f64 across blocks: 30 %
+    /// less CPU per closed-loop epoch, but worse networks on most seeds,
+    /// weights/TRAINER.md). The gradient J^T e is f64 either way.
+    #[arg(long, default_value = "f64")]
+    pub gram: Precision,
     /// Weights file to write (default `weights/<output>.json`).
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -80,6 +87,7 @@ fn options(args: &TrainArgs) -> ProcedureOptions {
         seed: args.seed,
         time_limit: args.time_limit.map(Duration::from_secs_f64),
         cl_candidates: args.cl_candidates,
+        gram: args.gram,
     }
 }
 

@@ -403,6 +403,7 @@ fn train(
                 seed,
                 time_limit: None,
                 cl_candidates: None,
+                gram: wishbone::narx::gram::Precision::F64,
                 out: Some(run.dir.join(&json)),
                 summary: Some(run.dir.join(&md)),
                 cluster: super::cluster::ClusterArgs {
