@@ -89,7 +89,7 @@ fn pipeline_builds_skips_and_follows_the_geometry() {
     for file in [
         "fmu/WishboneNarx.fmu",
         "fmu/WishbonePhysics.fmu",
-        "weights/a_wc.json",
+        "weights/a_wc_s_rack.json",
         "weights/q_lca.json",
         "weights/envelope.json",
         "report/training.md",
@@ -135,18 +135,16 @@ fn pipeline_builds_skips_and_follows_the_geometry() {
         files[&out.join("data/racetrack.targets.csv")].0.clone()
     };
     assert!(targets(&snapshot(&out)) != targets(&before));
-    // The packager before issue 13's packaging cannot take a geometry of
-    // its own and says so; with it, the run goes on to the comparison.
-    if third.status.success() {
-        assert!(ran(&stdout, "compare"));
-    } else {
-        let stderr = String::from_utf8_lossy(&third.stderr);
-        assert!(
-            stderr.contains("this fmu-build has no --geometry")
-                && stderr.contains("cannot package --geometry"),
-            "{stderr}"
-        );
-    }
+    assert!(third.status.success(), "third run failed");
+    assert!(ran(&stdout, "compare"));
+    // The packaged physics FMU carries the new geometry.
+    let physics_fmu = |files: &BTreeMap<PathBuf, (Vec<u8>, SystemTime)>| {
+        files[&out.join("fmu/WishbonePhysics.fmu")].0.clone()
+    };
+    assert!(
+        physics_fmu(&snapshot(&out)) != physics_fmu(&before),
+        "the physics FMU did not change"
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

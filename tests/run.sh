@@ -76,6 +76,10 @@ for f in target/data/*.csv; do
 done
 target/release/wishbone reference "${maneuvers[@]}"
 
+echo "== the rear axle end to end: wishbone pipeline, quick budget -> target/pipeline/rear_left/ (pytest runs the fmpy harness on its FMUs)"
+target/release/wishbone pipeline --geometry src/physics/rear_left.json --out target/pipeline/rear_left \
+    --identifier WishboneRear --budget quick --threads 2
+
 echo "== win64 under wine and aarch64 under qemu-user against linux64, one C master (tests/cross)"
 bash tests/cross/run.sh
 
