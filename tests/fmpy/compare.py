@@ -187,11 +187,11 @@ def mean_defined(values: list[float]) -> float:
     return float(np.mean(defined)) if defined else float("nan")
 
 
-def score(physics: np.ndarray, narx: np.ndarray, t0: float) -> dict:
+def score(physics: np.ndarray, narx: np.ndarray, t0: float, groups: list[str]) -> dict:
     """nMAE per component and overall, and R2, for every group from t0."""
     keep = physics["time"] >= t0 - 1e-9
     out = {}
-    for group in GROUPS:
+    for group in groups:
         names = components(group)
         ref = np.column_stack([physics[n][keep] for n in names])
         est = np.column_stack([narx[n][keep] for n in names])
@@ -204,12 +204,12 @@ def score(physics: np.ndarray, narx: np.ndarray, t0: float) -> dict:
     return out
 
 
-def monitor(physics: np.ndarray, narx: np.ndarray) -> dict:
+def monitor(physics: np.ndarray, narx: np.ndarray, groups: list[str]) -> dict:
     """How `in_envelope` sorts the samples: of those with a large error, the
     number it flags (in_envelope false), and of the good ones, the number it
     flags falsely."""
     errors = []
-    for group in MONITORED:
+    for group in (g for g in MONITORED if g in groups):
         for n in components(group):
             span = float(np.ptp(physics[n]))
             if span > 0:
@@ -223,27 +223,43 @@ def monitor(physics: np.ndarray, narx: np.ndarray) -> dict:
     }
 
 
-def compare(name: str, data: Path, fmu_dir: Path, out: Path, prefix: str = "Wishbone") -> dict:
-    """Simulate both FMUs (`<prefix>Physics.fmu`, `<prefix>Narx.fmu`) on one
-    maneuver, plot, and score it."""
+def compare(name: str, data: Path, fmu_dir: Path, out: Path, prefix: str = "Wishbone",
+            reference: str = "physics") -> dict:
+    """Simulate `<prefix>Narx.fmu` on one maneuver against the reference,
+    plot, and score it. The reference is `<prefix>Physics.fmu` on the same
+    inputs, or with `reference="targets"` the maneuver's own
+    `<name>.targets.csv` (a user's data: every output group it has, in the
+    same pairing, row k the state after the step to t_k)."""
     signals = read_maneuver(data / f"{name}.csv")
-    outputs = [n for g in GROUPS for n in components(g)]
-    physics = simulate(fmu_dir / f"{prefix}Physics.fmu", signals, outputs)
+    if reference == "targets":
+        physics = read_maneuver(data / f"{name}.targets.csv")
+        if len(physics) != len(signals):
+            raise FileNotFoundError(f"{data / name}.targets.csv: {len(physics)} rows, "
+                                    f"the inputs have {len(signals)}")
+        groups = [g for g in GROUPS if all(c in physics.dtype.names for c in components(g))]
+    else:
+        groups = GROUPS
+    outputs = [n for g in groups for n in components(g)]
+    if reference != "targets":
+        physics = simulate(fmu_dir / f"{prefix}Physics.fmu", signals, outputs)
     narx = simulate(fmu_dir / f"{prefix}Narx.fmu", signals, outputs + ["in_envelope"])
     result = {
         "maneuver": name,
         "duration_s": float(signals["time"][-1]),
-        "from_1s": score(physics, narx, SKIP),
-        "from_0s": score(physics, narx, 0.0),
+        "groups": groups,
+        "from_1s": score(physics, narx, SKIP, groups),
+        "from_0s": score(physics, narx, 0.0, groups),
         "in_envelope_fraction": float(np.mean(narx["in_envelope"])),
-        "monitor": monitor(physics, narx),
+        "monitor": monitor(physics, narx, groups),
         "reference_finite": bool(all(np.all(np.isfinite(physics[n])) for n in outputs)),
     }
-    plot(name, physics, narx, out / f"{name}.png")
+    plot(name, physics, narx, out / f"{name}.png", groups,
+         "physics" if reference != "targets" else "data")
     return result
 
 
-def plot(name: str, physics: np.ndarray, narx: np.ndarray, path: Path) -> None:
+def plot(name: str, physics: np.ndarray, narx: np.ndarray, path: Path,
+         groups: list[str], label: str = "physics") -> None:
     """NARX against physics for every component, like thesis figures 5.2-5.10."""
     import matplotlib
 
@@ -258,29 +274,37 @@ def plot(name: str, physics: np.ndarray, narx: np.ndarray, path: Path) -> None:
     cells += [(3, col, scalar, scalar) for col, scalar in enumerate(SCALARS)]
     for row, col, comp, group in cells:
         ax = axes[row, col]
-        ax.plot(t, physics[comp], color="black", lw=1.0, label="physics")
+        if group not in groups:
+            ax.set_axis_off()
+            continue
+        ax.plot(t, physics[comp], color="black", lw=1.0, label=label)
         ax.plot(t, narx[comp], color="tab:red", lw=0.8, ls="--", label="NARX")
         ax.set_ylabel(f"{comp} [{UNITS[group]}]")
         ax.grid(alpha=0.3)
     for ax in axes[-1]:
         ax.set_xlabel("time [s]")
-    axes[0, 0].legend(loc="best")
-    fig.suptitle(f"{name}: WishboneNarx vs WishbonePhysics (fmpy, Co-Simulation, 1 ms)")
+    next(ax for ax in axes.flat if ax.lines).legend(loc="best")
+    fig.suptitle(f"{name}: NARX vs {label} (fmpy, Co-Simulation, 1 ms)")
     fig.tight_layout()
     fig.savefig(path, dpi=90)
     plt.close(fig)
 
 
-def table(results: list[dict], suite: Suite) -> str:
+def table(results: list[dict], suite: Suite, reference: str = "physics") -> str:
     """Markdown in the shape of thesis Table 5-2, the suite's reference
     figures (if it has any) beside ours; one column group per vector."""
     ref = suite.reference
+    groups = results[0]["groups"]
+    vectors = [v for v in VECTORS if v in groups]
+    against = ("both FMUs run through fmpy (Co-Simulation, 1 ms) on each maneuver CSV; the "
+               "physics FMU is the reference." if reference != "targets" else
+               "the NARX FMU runs through fmpy (Co-Simulation, 1 ms) on each input CSV; its "
+               "targets CSV is the reference.")
     lines = [
-        f"# WishboneNarx vs WishbonePhysics — {suite.title}",
+        f"# NARX vs {reference} — {suite.title}",
         "",
-        "Generated by `python tests/fmpy/compare.py`: both FMUs run through fmpy",
-        "(Co-Simulation, 1 ms) on each maneuver CSV; the physics FMU is the",
-        "reference. nMAE = MAE / |y_max - y_min| per component, overall = mean of",
+        f"Generated by `python tests/fmpy/compare.py`: {against}",
+        "nMAE = MAE / |y_max - y_min| per component, overall = mean of",
         "x, y, z (thesis eq. 4-6), R2 likewise; a component whose reference is",
         "constant (F_lcas_x here: the strut moves in the y-z plane) has neither.",
         "",
@@ -297,42 +321,42 @@ def table(results: list[dict], suite: Suite) -> str:
     def nmae(r: dict, key: str, v: str) -> str:
         return f"{r[key][v]['nmae_overall']:.4f}"
 
-    def reference(r: dict, g: str) -> list[str]:
+    def thesis(r: dict, g: str) -> list[str]:
         if not ref or g not in THESIS["dlc_30"]:
             return []
         return [f"{ref[r['maneuver']][g]:.4f}" if r["maneuver"] in ref else "–"]
 
-    lines += header([c for g in GROUPS
+    lines += header([c for g in groups
                      for c in ([g, "thesis"] if ref and g in THESIS["dlc_30"] else [g])])
     for r in results:
         lines.append(row(r["maneuver"],
-                         [c for g in GROUPS for c in [nmae(r, "from_1s", g)] + reference(r, g)]))
+                         [c for g in groups for c in [nmae(r, "from_1s", g)] + thesis(r, g)]))
     lines += ["", "## From t = 0 (no skipped second)", ""]
     lines += header(
-        [f"{g} nMAE" for g in GROUPS] + [f"{v} R2" for v in VECTORS] + ["in envelope"]
+        [f"{g} nMAE" for g in groups] + [f"{v} R2" for v in vectors] + ["in envelope"]
     )
     for r in results:
         s = r["from_0s"]
         lines.append(
             row(
                 r["maneuver"],
-                [nmae(r, "from_0s", g) for g in GROUPS]
-                + [f"{s[v]['r2']:.5f}" for v in VECTORS]
+                [nmae(r, "from_0s", g) for g in groups]
+                + [f"{s[v]['r2']:.5f}" for v in vectors]
                 + [f"{100 * r['in_envelope_fraction']:.1f} %"],
             )
         )
     lines += ["", "## Per component, from t = 0", ""]
-    lines += header([n for v in VECTORS for n in components(v)])
+    lines += header([n for v in vectors for n in components(v)])
     for r in results:
         s = r["from_0s"]
         lines.append(row(r["maneuver"],
-                         [f"{s[v]['nmae'][n]:.4f}" for v in VECTORS for n in components(v)]))
+                         [f"{s[v]['nmae'][n]:.4f}" for v in vectors for n in components(v)]))
     lines += [
         "",
         "## The envelope monitor (`in_envelope`)",
         "",
         f"A sample's error is the largest |NARX - physics| / range over the components of "
-        f"{', '.join(MONITORED)}; large above {LARGE_ERROR}, good below {GOOD_ERROR}. "
+        f"{', '.join(g for g in MONITORED if g in groups)}; large above {LARGE_ERROR}, good below {GOOD_ERROR}. "
         "Flagged: in_envelope false.",
         "",
     ]
@@ -355,7 +379,7 @@ def table(results: list[dict], suite: Suite) -> str:
 
 def run(
     data: Path, fmu_dir: Path, out: Path, names: list[str], suite: Suite = SUITES["thesis"],
-    prefix: str = "Wishbone",
+    prefix: str = "Wishbone", reference: str = "physics",
 ) -> list[dict]:
     out.mkdir(parents=True, exist_ok=True)
     missing = [n for n in names if not (data / f"{n}.csv").is_file()]
@@ -363,8 +387,8 @@ def run(
         raise FileNotFoundError(
             f"{data}: no maneuver CSV for {', '.join(missing)} (run `{suite.generate}` first)"
         )
-    results = [compare(n, data, fmu_dir, out, prefix) for n in names]
-    (out / "table.md").write_text(table(results, suite))
+    results = [compare(n, data, fmu_dir, out, prefix, reference) for n in names]
+    (out / "table.md").write_text(table(results, suite, reference))
     (out / "results.json").write_text(json.dumps(results, indent=2) + "\n")
     return results
 
@@ -377,6 +401,9 @@ def main(argv: list[str]) -> int:
     parser.add_argument("--out", type=Path, help="report directory (default: the suite's)")
     parser.add_argument("--prefix", default="Wishbone",
                         help="model identifier prefix: <prefix>Narx.fmu, <prefix>Physics.fmu")
+    parser.add_argument("--reference", choices=["physics", "targets"], default="physics",
+                        help="what the NARX FMU is scored against: the physics FMU, or each "
+                        "maneuver's <name>.targets.csv (a user's data; the groups it has)")
     parser.add_argument(
         "maneuvers",
         nargs="*",
@@ -388,7 +415,7 @@ def main(argv: list[str]) -> int:
     out = args.out or suite.out
     try:
         run(args.data or suite.data, args.fmu, out, args.maneuvers or suite.maneuvers, suite,
-            args.prefix)
+            args.prefix, args.reference)
     except FileNotFoundError as e:
         print(f"compare.py: {e}", file=sys.stderr)
         return 2

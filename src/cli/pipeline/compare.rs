@@ -22,6 +22,9 @@ pub struct Request<'a> {
     pub identifier: &'a str,
     pub out: &'a Path,
     pub maneuvers: &'a [String],
+    /// `--reference`: `physics` (the physics FMU) or `targets` (each
+    /// maneuver's targets CSV, a user's data).
+    pub reference: &'a str,
 }
 
 /// `compare.py` in the source tree this binary was built from.
@@ -52,6 +55,7 @@ pub fn run(req: &Request) -> anyhow::Result<()> {
         .args(["--prefix", req.identifier])
         .arg("--out")
         .arg(req.out)
+        .args(["--reference", req.reference])
         .args(req.maneuvers);
     let spinner = ProgressBar::new_spinner();
     spinner.set_message(format!(

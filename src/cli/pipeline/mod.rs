@@ -19,6 +19,7 @@ use std::time::Instant;
 
 use anyhow::Context;
 use wishbone::excitation::Kind;
+use wishbone::import::ColumnMap;
 use wishbone::maneuvers::{self, Axle, EVENTS};
 use wishbone::narx::network::Activation;
 use wishbone::narx::train::Algorithm;
@@ -75,28 +76,149 @@ pub struct Args {
     /// the source tree's .venv/bin/python if there, else python3].
     #[arg(long)]
     pub python: Option<PathBuf>,
+    /// Your own data instead of the generator's (README "Your own data"):
+    /// the mapping file for `--inputs` and `--targets`. The networks train
+    /// on every pair but the last, which the comparison scores against its
+    /// own targets (a single pair trains and is scored).
+    #[arg(long, requires_all = ["inputs", "targets"])]
+    pub map: Option<PathBuf>,
+    /// With `--map`: the input CSVs, comma separated.
+    #[arg(long, requires = "map", value_delimiter = ',')]
+    pub inputs: Vec<PathBuf>,
+    /// With `--map`: the target CSVs, in the order of `--inputs`.
+    #[arg(long, requires = "map", value_delimiter = ',')]
+    pub targets: Vec<PathBuf>,
 }
 
-/// Which maneuvers train and which are compared. The thesis' split: the
-/// racetrack trains (q_lca also on the combined excitation), the 11 other
-/// events test. The `--data DIR --map FILE` of user data replaces
-/// [`hub_loads`] and this split, and nothing downstream.
+/// Which maneuvers train and which are compared, and against what. The
+/// thesis' split: the racetrack trains (q_lca also on the combined
+/// excitation), the 11 other events test against the physics FMU. With
+/// `--map`, the user's pairs ([`import`]) train and are scored against their
+/// own targets.
 struct Split {
     training: Vec<String>,
+    /// What q_lca trains on.
+    q_lca: Vec<String>,
     comparison: Vec<String>,
+    /// `compare.py --reference`: `physics` or `targets`.
+    reference: &'static str,
 }
 
 impl Split {
     fn thesis() -> Self {
         Split {
             training: vec!["racetrack".into()],
+            q_lca: vec!["racetrack".into(), EXCITATION.into()],
             comparison: EVENTS
                 .iter()
                 .filter(|e| **e != "racetrack")
                 .map(|e| e.to_string())
                 .collect(),
+            reference: "physics",
         }
     }
+
+    /// The user's pairs, in order: all but the last train (a single pair
+    /// trains), the last is compared.
+    fn user(names: Vec<String>) -> Self {
+        let training = match names.len() {
+            1 => names.clone(),
+            n => names[..n - 1].to_vec(),
+        };
+        Split {
+            q_lca: training.clone(),
+            training,
+            comparison: names[names.len() - 1..].to_vec(),
+            reference: "targets",
+        }
+    }
+}
+
+/// The user's data of `--map`, checked: the map names the columns the
+/// shipped networks learn.
+struct UserData {
+    map_path: PathBuf,
+    map: ColumnMap,
+    /// (name, inputs CSV, targets CSV); the name is the inputs file's stem.
+    pairs: Vec<(String, PathBuf, PathBuf)>,
+    /// The map has `s_rack` and the corner is steered.
+    with_s_rack: bool,
+}
+
+impl UserData {
+    fn load(
+        map_path: &Path,
+        inputs: &[PathBuf],
+        targets: &[PathBuf],
+        axle: Axle,
+    ) -> anyhow::Result<Self> {
+        let map = ColumnMap::load(map_path)?;
+        let needed = ["a_wc_x", "a_wc_y", "a_wc_z", "q_lca"];
+        if let Some(missing) = needed
+            .iter()
+            .find(|c| !map.targets.columns.contains_key(**c))
+        {
+            anyhow::bail!(
+                "{}: `targets.columns` has no `{missing}`: the pipeline trains the FMU's a_wc and \
+                 q_lca networks, so the targets must map {}",
+                map_path.display(),
+                needed.join(", ")
+            );
+        }
+        anyhow::ensure!(
+            inputs.len() == targets.len(),
+            "{} --inputs but {} --targets: give one targets file per inputs file",
+            inputs.len(),
+            targets.len()
+        );
+        let mut pairs: Vec<(String, PathBuf, PathBuf)> = Vec::new();
+        for (u, y) in inputs.iter().zip(targets) {
+            let name = u
+                .file_stem()
+                .and_then(|s| s.to_str())
+                .with_context(|| format!("{}: no file name", u.display()))?
+                .to_string();
+            if let Some((_, other, _)) = pairs.iter().find(|(n, _, _)| *n == name) {
+                anyhow::bail!(
+                    "{} and {} have the same name `{name}`: the run's data/ holds one file per name",
+                    other.display(),
+                    u.display()
+                );
+            }
+            pairs.push((name, u.clone(), y.clone()));
+        }
+        Ok(UserData {
+            map_path: map_path.to_owned(),
+            with_s_rack: axle == Axle::Front && map.inputs.columns.contains_key("s_rack"),
+            map,
+            pairs,
+        })
+    }
+}
+
+/// The user's pairs through the map into the run's data/, in our layout
+/// (`data/<name>.csv`, `data/<name>.targets.csv`); returns the names.
+fn import(run: &Run, user: &UserData) -> anyhow::Result<Vec<String>> {
+    let mut inputs = Inputs::new()
+        .file("map", &user.map_path)?
+        .option("wishbone", env!("CARGO_PKG_VERSION"));
+    let mut outputs = Vec::new();
+    for (name, u, y) in &user.pairs {
+        inputs = inputs
+            .file(&format!("{name} inputs"), u)?
+            .file(&format!("{name} targets"), y)?;
+        outputs.push(rel("data", &format!("{name}.csv")));
+        outputs.push(rel("data", &format!("{name}.targets.csv")));
+    }
+    run.stage("import", inputs, &outputs, || {
+        for (name, u, y) in &user.pairs {
+            let (ut, yt) = wishbone::import::import(&user.map, u, y)?;
+            wishbone::data::write_table(&run.data(&format!("{name}.csv")), &ut)?;
+            wishbone::data::write_table(&run.data(&format!("{name}.targets.csv")), &yt)?;
+        }
+        Ok(())
+    })?;
+    Ok(user.pairs.iter().map(|(n, _, _)| n.clone()).collect())
 }
 
 /// The excitation signal q_lca trains on beside the training maneuvers.
@@ -116,14 +238,23 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             .build_global()
             .context("setting up the thread pool")?;
     }
+    // Checked before any stage runs, as the geometry.
+    let user = match &args.map {
+        Some(path) => Some(UserData::load(path, &args.inputs, &args.targets, axle)?),
+        None => None,
+    };
     let run = Run::new(&args.out, &geometry)?;
-    let split = Split::thesis();
     let started = Instant::now();
-    hub_loads(&run, &split, args.data_seed, axle)?;
-    excitation(&run, args.data_seed)?;
-    let mut q_lca_files = split.training.clone();
-    q_lca_files.push(EXCITATION.into());
-    targets(&run, &q_lca_files)?;
+    let (split, with_s_rack) = match &user {
+        None => {
+            let split = Split::thesis();
+            hub_loads(&run, &split, args.data_seed, axle)?;
+            excitation(&run, args.data_seed)?;
+            targets(&run, &split.q_lca)?;
+            (split, axle == Axle::Front)
+        }
+        Some(user) => (Split::user(import(&run, user)?), user.with_s_rack),
+    };
     let a_wc = package::weights_stem("a_wc")?;
     let q_lca = package::weights_stem("q_lca")?;
     train(
@@ -133,16 +264,16 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         &split.training,
         training,
         args.seed,
-        axle,
+        with_s_rack,
     )?;
     train(
         &run,
         "q_lca",
         q_lca,
-        &q_lca_files,
+        &split.q_lca,
         training,
         args.seed,
-        axle,
+        with_s_rack,
     )?;
     envelope(&run, &split.training)?;
     training_report(&run, &[a_wc, q_lca])?;
@@ -355,11 +486,10 @@ fn train(
     files: &[String],
     budget: Training,
     seed: u64,
-    axle: Axle,
-) -> anyhow::Result<()> {
     // A steered corner's networks see the rack travel as a seventh input;
     // a rear corner has none (its s_rack is 0 throughout).
-    let with_s_rack = axle == Axle::Front;
+    with_s_rack: bool,
+) -> anyhow::Result<()> {
     let mut inputs = Inputs::new()
         .option("files", files.join(","))
         .option("with_s_rack", with_s_rack)
@@ -479,8 +609,12 @@ fn compare_stage(run: &Run, split: &Split, fmus: &[PathBuf], args: &Args) -> any
     for fmu in fmus {
         inputs = inputs.file(&fmu.display().to_string(), &run.dir.join(fmu))?;
     }
+    inputs = inputs.option("reference", split.reference);
     for m in &split.comparison {
         inputs = inputs.file(m, &run.data(&format!("{m}.csv")))?;
+        if split.reference == "targets" {
+            inputs = inputs.file(m, &run.data(&format!("{m}.targets.csv")))?;
+        }
     }
     let mut outputs = vec![rel("report", "table.md"), rel("report", "results.json")];
     outputs.extend(
@@ -498,6 +632,7 @@ fn compare_stage(run: &Run, split: &Split, fmus: &[PathBuf], args: &Args) -> any
             identifier: &args.identifier,
             out: &run.dir.join("report"),
             maneuvers: &split.comparison,
+            reference: split.reference,
         })
     })
 }
