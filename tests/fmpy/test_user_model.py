@@ -112,3 +112,35 @@ def test_a_missing_or_corrupt_geometry_is_refused_naming_the_file(tmp_path):
     r = fmu_build("--weights", str(tmp_path), "--platforms", "linux64", "--out", str(tmp_path / "out"))
     assert r.returncode != 0 and str(tmp_path / "a_wc_s_rack.json") in r.stderr, r.stderr
     assert not (tmp_path / "out").exists(), "nothing is written when an input is refused"
+
+
+#: Inputs and outputs whose sign the mirror y -> -y flips (src/interface.rs,
+#: MIRROR_INPUTS and MIRROR_OUTPUTS): y of the polar vectors, x and z of the
+#: moments, the rack.
+FLIPPED_INPUTS = ("F_wc_y", "M_wc_x", "M_wc_z", "s_rack")
+FLIPPED_OUTPUTS = ("a_wc_y", "F_lcas_y", "v_wc_y", "r_wc_y")
+
+
+def test_a_right_corner_through_fmpy_is_the_left_one_mirrored(tmp_path):
+    """`--side right`: on mirrored loads both right FMUs give the left ones'
+    outputs mirrored (WishbonePhysics on really mirrored hardpoints, to
+    round-off; WishboneNarx mirrors the left networks, to the bit)."""
+    r = fmu_build("--identifier", "Right", "--side", "right", "--platforms", "linux64",
+                  "--out", str(tmp_path))
+    assert r.returncode == 0, r.stderr
+    left = np.genfromtxt(ROOT / "target/data/dlc_50.csv", delimiter=",", names=True)[:4000]
+    right = left.copy()
+    for name in FLIPPED_INPUTS:
+        right[name] = -left[name]
+    outputs = ["a_wc_x", "a_wc_y", "a_wc_z", "F_lcas_y", "F_lcas_z", "v_wc_y", "r_wc_x",
+               "r_wc_y", "r_wc_z", "q_lca", "l_sd", "toe", "camber"]
+    for model in MODELS:
+        kw = dict(fmi_type="CoSimulation", stop_time=float(left["time"][-1]), step_size=1e-3,
+                  output_interval=1e-3, output=outputs, validate=False)
+        a = simulate_fmu(str(ROOT / f"target/fmu/Wishbone{model}.fmu"), input=left, **kw)
+        b = simulate_fmu(str(tmp_path / f"Right{model}.fmu"), input=right, **kw)
+        for name in outputs:
+            want = -a[name] if name in FLIPPED_OUTPUTS else a[name]
+            span = float(np.ptp(a[name])) or 1.0
+            worst = float(np.max(np.abs(b[name] - want))) / span
+            assert worst <= (0.0 if model == "Narx" else 1e-9), (model, name, worst)
