@@ -91,11 +91,33 @@ pub const HUB_INPUT_NAMES: [&str; 7] = [
 /// a left corner (wheel centre at +y); `"side": "right"` makes the model the
 /// mirror image of it in the chassis x-z plane.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 #[serde(rename_all = "lowercase")]
 pub enum Side {
     #[default]
     Left,
     Right,
+}
+
+impl Side {
+    /// The name of the JSON field's value and of `--side`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Side::Left => "left",
+            Side::Right => "right",
+        }
+    }
+
+    /// `--side left|right`.
+    pub fn parse(s: &str) -> Result<Side, String> {
+        match s {
+            "left" => Ok(Side::Left),
+            "right" => Ok(Side::Right),
+            _ => Err(format!(
+                "unknown side `{s}` in --side (choose left or right)"
+            )),
+        }
+    }
 }
 
 /// How each input changes between a left corner and its mirror image, in

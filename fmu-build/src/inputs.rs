@@ -15,6 +15,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use sha2::{Digest, Sha256};
 use wishbone::fmi::identity::{self, Identity};
 use wishbone::fmi::model::Resource;
+pub use wishbone::interface::Side;
 
 use crate::archive::Entry;
 use crate::fmus::{Fmu, DEFAULT_PREFIX};
@@ -24,34 +25,6 @@ use crate::PackError;
 pub const DEFAULT_GEOMETRY: &str = "src/physics/suspension.json";
 /// The weights directory of the default build, relative to the workspace root.
 pub const DEFAULT_WEIGHTS: &str = "weights";
-
-/// Which side of the car the suspension is (the geometry's `side` field,
-/// `left` when absent).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Side {
-    Left,
-    Right,
-}
-
-impl Side {
-    pub fn name(self) -> &'static str {
-        match self {
-            Side::Left => "left",
-            Side::Right => "right",
-        }
-    }
-
-    /// `--side left|right`.
-    pub fn parse(s: &str) -> Result<Side, String> {
-        match s {
-            "left" => Ok(Side::Left),
-            "right" => Ok(Side::Right),
-            _ => Err(format!(
-                "unknown side `{s}` in --side (choose left or right)"
-            )),
-        }
-    }
-}
 
 /// The inputs of one packaging: what `--geometry`, `--weights`, `--side`
 /// and `--identifier` say.

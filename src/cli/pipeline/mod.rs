@@ -28,7 +28,7 @@ use wishbone::physics::Suspension;
 use wishbone::pipeline::budget::{Budget, Training};
 use wishbone::pipeline::manifest::{self, Inputs, Status};
 
-use package::Side;
+use wishbone::interface::Side;
 
 #[derive(clap::Args)]
 pub struct Args {

@@ -14,6 +14,7 @@ use std::process::{Command, Stdio};
 
 use anyhow::Context;
 use wishbone::fmi::model::Model;
+use wishbone::interface::Side;
 use wishbone::narx::fmu::NarxFmu;
 
 /// The model identifiers' default prefix: `WishboneNarx`, `WishbonePhysics`.
@@ -21,22 +22,6 @@ pub const DEFAULT_IDENTIFIER: &str = "Wishbone";
 
 /// The source tree this binary was built from.
 pub const SOURCE_ROOT: &str = env!("CARGO_MANIFEST_DIR");
-
-/// Which corner an FMU models.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum Side {
-    Left,
-    Right,
-}
-
-impl Side {
-    pub fn name(self) -> &'static str {
-        match self {
-            Side::Left => "left",
-            Side::Right => "right",
-        }
-    }
-}
 
 /// What to package.
 pub struct Request<'a> {
