@@ -47,6 +47,7 @@ fn record(t: &Trained) -> TrainingRecord {
         epochs_cl_max: 4,
         report: t.report.clone(),
         restarts: t.restarts.clone(),
+        ran_on: None,
     }
 }
 

@@ -5,6 +5,7 @@ pub mod coverage;
 pub mod envelope;
 pub mod excitation;
 pub mod generalization;
+pub mod host;
 pub mod import;
 pub mod maneuvers;
 pub mod pipeline;

@@ -17,6 +17,7 @@ use wishbone::narx::train::Algorithm;
 use wishbone::narx::weights::{DataFile, TrainingRecord, WeightsFile};
 
 use super::cluster::{self, ClusterArgs, Plan, Task, TaskSpec};
+use super::host;
 
 #[derive(Args, Debug, Clone, Serialize, Deserialize)]
 pub struct TrainArgs {
@@ -143,6 +144,7 @@ pub fn run(args: TrainArgs) -> anyhow::Result<()> {
         &trained,
         &files,
         std::env::args().collect::<Vec<_>>().join(" "),
+        host::in_process(rayon::current_num_threads()),
     )?;
     println!("{table}");
     println!("{paths}");
@@ -156,6 +158,7 @@ fn write_outputs(
     trained: &Trained,
     files: &[PathBuf],
     command_line: String,
+    ran_on: String,
 ) -> anyhow::Result<(String, String)> {
     let output = &args.data.output;
     let opts = options(args);
@@ -176,6 +179,7 @@ fn write_outputs(
         epochs_cl_max: opts.epochs_cl,
         report: trained.report.clone(),
         restarts: trained.restarts.clone(),
+        ran_on: Some(ran_on),
     };
     WeightsFile::from_model(&trained.model, record)
         .save(&out)
@@ -291,7 +295,12 @@ fn plan(args: &TrainArgs, dir: &Path) -> anyhow::Result<()> {
         .map(|r| read_result::<Finished>(dir, &cl_name(r), r, |f| f.summary.restart))
         .collect::<anyhow::Result<Vec<_>>>()?;
     let trained = setup.finish(finished, elapsed).context("training")?;
-    let (table, paths) = write_outputs(args, &trained, &files, cluster::user_command_line())?;
+    let ran_on = host::on_cluster(
+        args.cluster.cluster.as_deref().unwrap_or("?"),
+        args.cluster.task_cpus,
+    );
+    let (table, paths) =
+        write_outputs(args, &trained, &files, cluster::user_command_line(), ran_on)?;
     eprintln!("{table}\n{paths}");
     cluster::emit(&Plan {
         done: true,

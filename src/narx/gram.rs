@@ -5,9 +5,9 @@
 //! A producer fills blocks of [`BLOCK`] rows, written straight into
 //! panels of one 64-byte line per row (see [`kernel`]); each block is
 //! folded into the upper triangle of `G`, one rayon task per panel-wide
-//! column strip. Producing the next block overlaps with folding the
-//! current one (`rayon::join` on two buffers), so the sequential producer
-//! and the parallel fold share both cores.
+//! column strip. Producing the next [`BATCH`] blocks overlaps with
+//! folding the current ones (`rayon::join` on two buffers), so the
+//! sequential producer and the parallel fold share both cores.
 //!
 //! Two precisions ([`Precision`]): exact f64 products (the default), or
 //! f32 products summed in f32 over one block (at most [`BLOCK`] rows) and
@@ -42,6 +42,10 @@ pub const BLOCK: usize = 256;
 /// Lines between panels: one more than [`BLOCK`], so the 16 KB stride of
 /// a row's lines does not map them all to one L1 cache set.
 const LD: usize = BLOCK + 1;
+/// Blocks per hand-over between the producer and the fold: at one block
+/// (about 0.2 ms of work each side for the a_wc closed loop) the two
+/// threads spent a sixth of their time waking each other.
+const BATCH: usize = 8;
 
 /// Arithmetic of the Gram products.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -142,6 +146,39 @@ impl Block {
     }
 }
 
+/// [`BATCH`] blocks, filled in one go and folded in order: the unit of
+/// overlap between producer and fold. Folding block by block keeps every
+/// sum as it is; only the threads meet [`BATCH`] times less often.
+struct Batch {
+    blocks: Vec<Block>,
+    /// Blocks holding rows, from the first.
+    used: usize,
+}
+
+impl Batch {
+    fn new(dim: usize, precision: Precision) -> Self {
+        Self {
+            blocks: (0..BATCH).map(|_| Block::new(dim, precision)).collect(),
+            used: 0,
+        }
+    }
+
+    /// Fill blocks in order until `fill` pushes none (returns `false`: the
+    /// rows are exhausted) or every block is used (returns `true`).
+    fn fill(&mut self, fill: &mut impl FnMut(&mut Block)) -> bool {
+        self.used = 0;
+        for b in &mut self.blocks {
+            b.len = 0;
+            fill(b);
+            if b.len == 0 {
+                return false;
+            }
+            self.used += 1;
+        }
+        true
+    }
+}
+
 /// Panels `g..` against panel `t` of the first `n` rows.
 fn rows<L>(p: &[L], g: usize, t: usize, n: usize) -> Rows<'_, L> {
     Rows {
@@ -220,7 +257,7 @@ impl Strips {
 /// `precision` on the widest kernels of this CPU ([`Isa::detect`]): each
 /// call pushes rows into an empty [`Block`] while it has rows and room,
 /// and a call that pushes none ends the sum. `fill` runs on one thread at
-/// a time, in order, concurrently with folding the previous block.
+/// a time, in order, concurrently with folding the previous blocks.
 pub fn gram(dim: usize, precision: Precision, fill: impl FnMut(&mut Block) + Send) -> DMatrix<f64> {
     gram_on(Isa::detect(), dim, precision, fill)
 }
@@ -235,15 +272,17 @@ pub fn gram_on(
 ) -> DMatrix<f64> {
     assert!(isa.available(), "{} kernels on this CPU", isa.name());
     let mut strips = Strips::new(dim, precision, isa);
-    let (mut cur, mut next) = (Block::new(dim, precision), Block::new(dim, precision));
-    fill(&mut cur);
-    while cur.len > 0 && dim > 0 {
+    let (mut cur, mut next) = (Batch::new(dim, precision), Batch::new(dim, precision));
+    let mut more = cur.fill(&mut fill);
+    while cur.used > 0 && dim > 0 {
         rayon::join(
             || {
-                next.len = 0;
-                fill(&mut next)
+                next.used = 0;
+                if more {
+                    more = next.fill(&mut fill);
+                }
             },
-            || strips.fold(&cur),
+            || cur.blocks[..cur.used].iter().for_each(|b| strips.fold(b)),
         );
         std::mem::swap(&mut cur, &mut next);
     }

@@ -168,12 +168,18 @@ impl<'a> Sensitivities<'a> {
 /// `t x p`, all row-major (`t = coef.len() / m`).
 fn small_product(out: &mut [f64], coef: &[f64], window: &[f64], p: usize) {
     #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx512f") {
+        // SAFETY: the CPU has AVX-512F.
+        unsafe { small_product_avx512(out, coef, window, p) };
+        return;
+    }
+    #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
         // SAFETY: the CPU has AVX2 and FMA.
         unsafe { small_product_fma(out, coef, window, p) };
         return;
     }
-    small_product_body(out, coef, window, p, |a, b, c| a * b + c);
+    small_product_body::<32>(out, coef, window, p, |a, b, c| a * b + c);
 }
 
 /// [`small_product_body`] compiled for AVX2 with fused multiply-adds.
@@ -183,11 +189,24 @@ fn small_product(out: &mut [f64], coef: &[f64], window: &[f64], p: usize) {
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 unsafe fn small_product_fma(out: &mut [f64], coef: &[f64], window: &[f64], p: usize) {
-    small_product_body(out, coef, window, p, f64::mul_add);
+    small_product_body::<32>(out, coef, window, p, f64::mul_add);
 }
 
+/// [`small_product_body`] for AVX-512: 64 columns are 8 `zmm`
+/// accumulators. Each entry is the same chain of fused multiply-adds as
+/// on AVX2, so both give the same bits.
+///
+/// # Safety
+/// AVX-512F must be available.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,avx2,fma")]
+unsafe fn small_product_avx512(out: &mut [f64], coef: &[f64], window: &[f64], p: usize) {
+    small_product_body::<64>(out, coef, window, p, f64::mul_add);
+}
+
+/// The columns of each output row in groups of `WIDE`, then 16, 8, 4, 1.
 #[inline(always)]
-fn small_product_body(
+fn small_product_body<const WIDE: usize>(
     out: &mut [f64],
     coef: &[f64],
     window: &[f64],
@@ -197,7 +216,11 @@ fn small_product_body(
     let t = window.len() / p;
     for (row, cm) in out.chunks_exact_mut(p).zip(coef.chunks_exact(t)) {
         let mut j = 0;
-        while j + 32 <= p {
+        while j + WIDE <= p {
+            columns::<WIDE>(row, j, cm, window, p, fma);
+            j += WIDE;
+        }
+        if WIDE > 32 && j + 32 <= p {
             columns::<32>(row, j, cm, window, p, fma);
             j += 32;
         }
@@ -221,7 +244,8 @@ fn small_product_body(
 
 /// Columns `j..j + W` of one output row, in `W` accumulators: 32 columns
 /// are 8 AVX2 registers, enough independent FMA chains to cover the FMA
-/// latency (with 16, 4 chains, the whole RTRL pass took 15 % longer).
+/// latency (with 16, 4 chains, the whole RTRL pass took 15 % longer); on
+/// AVX-512, 64 columns.
 #[inline(always)]
 fn columns<const W: usize>(
     row: &mut [f64],

@@ -128,6 +128,10 @@ pub struct TrainingRecord {
     pub epochs_cl_max: usize,
     pub report: Report,
     pub restarts: Vec<RestartSummary>,
+    /// Where it ran (machine, threads, or the cluster): what its wall
+    /// times were measured on. Absent in files written before it existed.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ran_on: Option<String>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -51,7 +51,7 @@ SEARCH = ["search", "--output", "a_wc", "--files", "braking_2", "--hidden", "2,3
           "--epochs-ol", "2", "--epochs-cl", "2"]
 
 # Keys whose values are wall times or how the run was started.
-VOLATILE = ('"seconds":', '"time_ol_s":', '"time_cl_s":', '"time_total_s":', '"command_line":')
+VOLATILE = ('"seconds":', '"time_ol_s":', '"time_cl_s":', '"time_total_s":', '"command_line":', '"ran_on":')
 
 
 def stable(weights: Path) -> bytes:
