@@ -170,6 +170,7 @@ fn stable_lines(path: &Path) -> String {
         "\"time_cl_s\":",
         "\"time_total_s\":",
         "\"command_line\":",
+        "\"ran_on\":",
     ];
     std::fs::read_to_string(path)
         .unwrap()

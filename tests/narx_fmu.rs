@@ -155,6 +155,7 @@ fn outputs_equal_the_library_closed_loop_less_its_rest_and_a_wc_projected() {
     // network's state: the same map on the library's outputs.
     let mut map = PoseMap::new(Suspension::from_file(&shipped().join("suspension.json")).unwrap());
     map.reset(outputs(&fmu)[12], load(0)[6]);
+    let mut worst: f64 = 0.0;
     for k in 0..steps {
         set_inputs(&mut fmu, &load(k));
         fmu.step(NarxFmu::SAMPLE_TIME).unwrap();
@@ -168,11 +169,13 @@ fn outputs_equal_the_library_closed_loop_less_its_rest_and_a_wc_projected() {
             let (got, want) = (&y[o..o + n], &want[n * k..n * k + n]);
             let want = if zero_at_rest { &projected[..] } else { want };
             if zero_at_rest {
-                // One Newton step per sample follows the fixed point with a
-                // second-order error: 1.2e-6 m/s2 at most for a_wc here.
+                // Two Newton steps per sample follow the fixed point with a
+                // fourth-order error: 2.0e-10 m/s2 at most for a_wc here.
                 for c in 0..3 {
+                    let err = (got[c] - want[c]).abs();
+                    worst = worst.max(err);
                     assert!(
-                        (got[c] - want[c]).abs() < 5e-6,
+                        err < 1e-8,
                         "{file} output {c} at step {k}: {} vs {}",
                         got[c],
                         want[c]
@@ -183,6 +186,7 @@ fn outputs_equal_the_library_closed_loop_less_its_rest_and_a_wc_projected() {
             }
         }
     }
+    eprintln!("a_wc: worst deviation from the fully solved rest {worst:e} m/s2");
 }
 
 #[test]

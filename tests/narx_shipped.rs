@@ -179,3 +179,48 @@ fn shipped_networks_settle_after_input_steps() {
         assert!(check.settled(), "{}: {check:?}", resource.source);
     }
 }
+
+/// Every network the FMU ships is the thesis procedure's (chapter 4.3):
+/// the best of 50 open-loop restarts of up to 100 + 100 epochs, of which
+/// at least 5 were trained in closed loop, and its file says where it ran.
+#[test]
+fn shipped_networks_are_the_best_of_50_restarts() {
+    let networks = NarxFmu::RESOURCES
+        .iter()
+        .filter(|r| r.source.starts_with("weights/") && r.name != "envelope.json");
+    for resource in networks {
+        let file = WeightsFile::load(&root().join(resource.source)).unwrap();
+        let t = &file.training;
+        assert_eq!(t.report.restarts, 50, "{}", resource.source);
+        assert_eq!(t.restarts.len(), 50, "{}", resource.source);
+        assert_eq!((t.epochs_ol_max, t.epochs_cl_max), (100, 100));
+        let closed = t
+            .restarts
+            .iter()
+            .filter(|r| r.closed_loop.is_some())
+            .count();
+        assert!(
+            closed >= 5,
+            "{}: {closed} closed-loop candidates",
+            resource.source
+        );
+        let best = &t.restarts[t.report.best_restart];
+        assert_eq!(
+            best.mse_test_cl, t.report.mse_test_cl,
+            "{}",
+            resource.source
+        );
+        // The kept one tests best among those that settle.
+        for r in &t.restarts {
+            if r.settling.as_ref().is_some_and(|s| s.settled()) {
+                assert!(
+                    r.mse_test_cl >= best.mse_test_cl,
+                    "{}: restart {}",
+                    resource.source,
+                    r.restart
+                );
+            }
+        }
+        assert!(t.ran_on.is_some(), "{}: where it ran", resource.source);
+    }
+}

@@ -30,11 +30,13 @@ pub fn in_process(threads: usize) -> String {
     format!("in process, {threads} threads, on {}", machine())
 }
 
-/// A run whose tasks went to the Ray cluster `address`, `task_cpus` CPUs
-/// each; the driver's machine is named, the nodes' are the cluster's.
-pub fn on_cluster(address: &str, task_cpus: usize) -> String {
-    format!(
-        "Ray cluster `{address}`, tasks of {task_cpus} CPUs; driver on {}",
-        machine()
-    )
+/// A run whose tasks went to the Ray cluster `address` (`None`: a driver
+/// that gave `--plan` without `--cluster`), `task_cpus` CPUs each; the
+/// driver's machine is named, the nodes' are the cluster's.
+pub fn on_cluster(address: Option<&str>, task_cpus: usize) -> String {
+    let cluster = address.map_or_else(
+        || "tasks of a `--plan` driver".to_string(),
+        |a| format!("Ray cluster `{a}`, tasks"),
+    );
+    format!("{cluster} of {task_cpus} CPUs; driver on {}", machine())
 }

@@ -295,10 +295,7 @@ fn plan(args: &TrainArgs, dir: &Path) -> anyhow::Result<()> {
         .map(|r| read_result::<Finished>(dir, &cl_name(r), r, |f| f.summary.restart))
         .collect::<anyhow::Result<Vec<_>>>()?;
     let trained = setup.finish(finished, elapsed).context("training")?;
-    let ran_on = host::on_cluster(
-        args.cluster.cluster.as_deref().unwrap_or("?"),
-        args.cluster.task_cpus,
-    );
+    let ran_on = host::on_cluster(args.cluster.cluster.as_deref(), args.cluster.task_cpus);
     let (table, paths) =
         write_outputs(args, &trained, &files, cluster::user_command_line(), ran_on)?;
     eprintln!("{table}\n{paths}");

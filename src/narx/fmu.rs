@@ -29,7 +29,7 @@
 //!   equilibrium; a network's small steady-state error, which a maneuver
 //!   with little wheel motion (straight-line acceleration, braking) turns
 //!   into a large nMAE, is removed while its dynamics stay. The fixed point
-//!   is followed by one warm-started Newton step per sample.
+//!   is followed by two warm-started Newton steps per sample.
 //! - `in_envelope` is false while any input lies outside the range the
 //!   networks saw in training or the inputs together fall into a cell of
 //!   the 7-D input grid the training data never visited (`narx::novelty`);
@@ -250,13 +250,14 @@ pub struct NarxFmu {
     pending_warning: Option<Warning>,
 }
 
-/// Newton steps per sample that follow the fixed point of the a_wc and
-/// v_wc networks. One suffices:
-/// from the last sample's fixed point the step converges quadratically, so
-/// the error left is second order in 1 ms of input change (at most 1.2e-6
-/// m/s2 on the load sweep of `tests/narx_fmu.rs`, four orders below the
-/// network's own error) and does not accumulate.
-const REST_NEWTON_STEPS: usize = 1;
+/// Newton steps per sample that follow the fixed point of the a_wc
+/// network. From the last sample's fixed point Newton converges
+/// quadratically, so one step leaves an error second order in 1 ms of
+/// input change and a second squares it again: on the load sweep of
+/// `tests/narx_fmu.rs` one step left 1.35e-5 m/s2 with the best-of-50
+/// a_wc network (1.2e-6 with the earlier best-of-3), two leave 2.0e-10
+/// (the figure that test prints); the error does not accumulate.
+const REST_NEWTON_STEPS: usize = 2;
 
 impl NarxFmu {
     /// Load and validate the networks and the suspension from a

@@ -22,6 +22,7 @@
 
 use std::ops::Range;
 
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 /// Hidden-layer transfer function.
@@ -307,16 +308,25 @@ impl Narx {
 
     /// Open loop (series-parallel, teacher forcing): predictions for the
     /// time steps `range` with the targets as feedback, time-major.
-    /// `range.start >= max_delay`.
+    /// `range.start >= max_delay`. The steps are independent, so chunks of
+    /// them run on the rayon pool: each prediction is the same
+    /// computation wherever it runs, and so are the results.
     pub fn simulate_open_loop_range(&self, series: &Series, range: Range<usize>) -> Vec<f64> {
-        let mut x = vec![0.0; self.arch.regressor_len()];
-        let mut h = vec![0.0; self.arch.hidden];
+        /// Steps per task: a few milliseconds of work.
+        const CHUNK: usize = 8192;
         let ny = self.arch.n_outputs;
         let mut out = vec![0.0; range.len() * ny];
-        for (i, k) in range.enumerate() {
-            self.regressor(series, &series.y, k, &mut x);
-            self.eval(&x, &mut h, &mut out[i * ny..(i + 1) * ny]);
-        }
+        out.par_chunks_mut(CHUNK * ny.max(1))
+            .enumerate()
+            .for_each(|(c, chunk)| {
+                let mut x = vec![0.0; self.arch.regressor_len()];
+                let mut h = vec![0.0; self.arch.hidden];
+                let first = range.start + c * CHUNK;
+                for (i, y) in chunk.chunks_exact_mut(ny).enumerate() {
+                    self.regressor(series, &series.y, first + i, &mut x);
+                    self.eval(&x, &mut h, y);
+                }
+            });
         out
     }
 

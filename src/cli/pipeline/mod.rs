@@ -496,6 +496,12 @@ fn train(
         .option("restarts", budget.restarts)
         .option("epochs_ol", budget.epochs_ol)
         .option("epochs_cl", budget.epochs_cl)
+        .option(
+            "cl_candidates",
+            budget
+                .cl_candidates
+                .map_or_else(|| "all".to_string(), |k| k.to_string()),
+        )
         .option("seed", seed)
         .option("wishbone", env!("CARGO_PKG_VERSION"));
     for f in files {
@@ -532,7 +538,7 @@ fn train(
                 epochs_cl: budget.epochs_cl,
                 seed,
                 time_limit: None,
-                cl_candidates: None,
+                cl_candidates: budget.cl_candidates,
                 gram: wishbone::narx::gram::Precision::F64,
                 out: Some(run.dir.join(&json)),
                 summary: Some(run.dir.join(&md)),
