@@ -43,8 +43,9 @@ pub const BLOCK: usize = 256;
 /// a row's lines does not map them all to one L1 cache set.
 const LD: usize = BLOCK + 1;
 /// Blocks per hand-over between the producer and the fold: at one block
-/// (about 0.2 ms of work each side for the a_wc closed loop) the two
-/// threads spent a sixth of their time waking each other.
+/// (about 0.2 ms of work each side for the a_wc closed loop) 14 % of a
+/// training run's profile was futex wake-ups and sleeps; with 8, one
+/// a_wc restart went from 80 to 59 s (`weights/TRAINER.md`).
 const BATCH: usize = 8;
 
 /// Arithmetic of the Gram products.

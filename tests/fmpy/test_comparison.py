@@ -16,7 +16,7 @@ FMU_DIR = ROOT / "target" / "fmu"
 REPORT = ROOT / "target" / "report"
 
 #: Overall nMAE from t = 0 that every test maneuver must stay under, with
-#: margin over the shipped model's worst maneuver: a_wc 0.0158 (dlc_100,
+#: margin over the shipped model's worst maneuver: a_wc 0.0093 (dlc_30,
 #: the network projected onto the mechanism's accelerations); through the q_lca network and the exact kinematics F_lcas 0.0008
 #: (step_steer_1), v_wc 0.0009 (acceleration_2), r_wc 0.0006, q_lca and
 #: l_sd 0.0008, toe 0.0011, camber 0.0006. The issue's targets: a_wc 0.02,
@@ -26,7 +26,7 @@ LIMITS = {"a_wc": 0.02, "F_lcas": 0.003, "v_wc": 0.005,
 
 #: Thesis Table 5-2 cells (from t = 1 s) the shipped model must beat: all of
 #: F_lcas and v_wc, and a_wc but on dlc_30 and dlc_50, which it loses
-#: (0.0748 and 0.0517 against 0.0025 and 0.0049: there a_wc_z spans only
+#: (0.1080 and 0.0335 against 0.0025 and 0.0049: there a_wc_z spans only
 #: 0.024 m/s2, the wheel's answer to the 20 um steps of the quantized
 #: steering command; weights/REPORT.md).
 BEATS_THESIS = ["F_lcas", "v_wc", "a_wc"]

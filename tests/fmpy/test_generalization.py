@@ -6,8 +6,8 @@ t = 1 s into target/report/generalization/.
 Every output that comes through the q_lca network and the exact
 kinematics (F_lcas, v_wc, r_wc, q_lca, l_sd, toe, camber) is held to
 thresholds it meets with margin here too, and a_wc, its own network
-projected onto the mechanism's accelerations, to what it meets: it misses
-the issue's 0.02 on slalom_60 (weights/REPORT.md). Also asserted: the suite
+projected onto the mechanism's accelerations, to the issue's 0.02, which
+the best-of-50 network meets on every event (weights/REPORT.md). Also asserted: the suite
 is complete, the physics reference finite on every event, and the envelope
 monitor flags the events of novel combinations and hardly a good sample."""
 
@@ -23,9 +23,9 @@ SUITE = compare.SUITES["generalization"]
 
 #: nMAE from t = 0 and from t = 1 s that every event must stay under
 #: (measured worst: F_lcas 0.0025 on slalom_60, v_wc 0.0018 on iso_c_80,
-#: r_wc and q_lca 0.0024 on cleats_30, a_wc 0.0288 on slalom_60; the
+#: r_wc and q_lca 0.0024 on cleats_30, a_wc 0.0123 on iso_d_30; the
 #: issue's targets a_wc 0.02, F_lcas 0.005, v_wc 0.02, r_wc 0.01).
-LIMITS = {"a_wc": 0.035, "F_lcas": 0.004, "v_wc": 0.005, "r_wc": 0.005, "q_lca": 0.005, "l_sd": 0.005,
+LIMITS = {"a_wc": 0.02, "F_lcas": 0.004, "v_wc": 0.005, "r_wc": 0.005, "q_lca": 0.005, "l_sd": 0.005,
           "toe": 0.005, "camber": 0.005}
 FMU_DIR = compare.ROOT / "target" / "fmu"
 
