@@ -344,6 +344,20 @@ mod tests {
         );
     }
 
+    /// More rows than two batches, the last one partial: blocks are handed
+    /// over and folded in order across batches, and a batch that ends
+    /// early ends the sum.
+    #[test]
+    fn rows_over_several_batches_give_the_dense_product() {
+        let (dim, n) = (37, 2 * BATCH * BLOCK + 3 * BLOCK + 7);
+        let v = rows(dim, n);
+        let m = DMatrix::from_row_slice(n, dim, &v);
+        let want = m.transpose() * &m;
+        let got = run(Isa::detect(), Precision::F64, dim, &v);
+        let err = (&got - &want).abs().max() / want.abs().max();
+        assert!(err <= 1e-13, "relative error {err:e}");
+    }
+
     #[test]
     fn every_instruction_set_gives_the_same_bits() {
         let (dim, n) = (203, 3 * BLOCK + 5);
