@@ -58,12 +58,12 @@ fn setup() -> (Series, Division, Narx, TrainingData) {
     };
     let d = divideblock(s.len(), A_WC.max_delay(), (0.7, 0.15, 0.15));
     let net = initnw(A_WC, &mut ChaCha8Rng::seed_from_u64(1));
-    let data = TrainingData {
-        input_names: (0..6).map(|i| format!("u{i}")).collect(),
-        output_names: (0..3).map(|i| format!("y{i}")).collect(),
+    let data = TrainingData::one_recording(
+        (0..6).map(|i| format!("u{i}")).collect(),
+        (0..3).map(|i| format!("y{i}")).collect(),
         u,
         y,
-    };
+    );
     (s, d, net, data)
 }
 

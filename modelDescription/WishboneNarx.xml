@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="WishboneNarx"
-  guid="{44a21c7b-78a7-5c57-8b97-cfc3e45e4bf1}"
+  guid="{77be1a90-45d4-5fcd-ad79-81381cb5ddd3}"
   description="Closed-loop NARX surrogate of the front-left double-wishbone suspension (chassis fixed), with the outputs of WishbonePhysics: one network for the wheel-centre acceleration a_wc and one for the LCA angle q_lca, trained with Bayesian-regularised Levenberg-Marquardt on the physics model (WishbonePhysics); r_wc, l_sd, toe and camber from q_lca and the rack travel through the exact kinematics, v_wc from its rate, the strut force on the lower control arm F_lcas from the spring/damper/stop law. Sampled at 1 ms; delay states start at the network equilibrium for the initial inputs. Weights from resources/a_wc.json and resources/q_lca.json, geometry from resources/suspension.json."
   generationTool="Wishbone 0.1.0"
   variableNamingConvention="flat"

@@ -24,12 +24,7 @@ fn realisation(n: usize, seed: u64) -> (Vec<f64>, Vec<f64>) {
 #[test]
 fn closed_loop_narx_free_runs_bouc_wen_hysteresis_on_unseen_multisine() {
     let (u, y) = realisation(6000, 1);
-    let data = TrainingData {
-        input_names: vec!["u".into()],
-        output_names: vec!["y".into()],
-        u,
-        y,
-    };
+    let data = TrainingData::one_recording(vec!["u".into()], vec!["y".into()], u, y);
     let opts = ProcedureOptions {
         hidden: 8,
         n_u: 3,

@@ -13,14 +13,14 @@ use wishbone::narx::weights::{load_model, TrainingRecord, WeightsFile};
 
 fn small_training() -> (TrainingData, ProcedureOptions) {
     let (u, y) = hub_like(4.0, 3);
-    let data = TrainingData {
-        input_names: ["F_wc_x", "F_wc_y", "F_wc_z", "M_wc_x", "M_wc_y", "M_wc_z"]
+    let data = TrainingData::one_recording(
+        ["F_wc_x", "F_wc_y", "F_wc_z", "M_wc_x", "M_wc_y", "M_wc_z"]
             .map(String::from)
             .to_vec(),
-        output_names: ["a_wc_x", "a_wc_y", "a_wc_z"].map(String::from).to_vec(),
+        ["a_wc_x", "a_wc_y", "a_wc_z"].map(String::from).to_vec(),
         u,
         y,
-    };
+    );
     let opts = ProcedureOptions {
         hidden: 3,
         n_u: 2,

@@ -11,11 +11,11 @@ use wishbone::excitation::{self, envelope::Envelope, Kind, Spec};
 use wishbone::fmi::model::Model;
 use wishbone::maneuvers::{self, DEFAULT_SEED};
 use wishbone::narx::dataset;
-use wishbone::narx::division::{divideblock, Division};
+use wishbone::narx::division::{divide_files, Division};
 use wishbone::narx::fmu::NarxFmu;
 use wishbone::narx::metrics::Metrics;
 use wishbone::narx::model::NarxModel;
-use wishbone::narx::procedure::TrainingData;
+use wishbone::narx::procedure::{train_inputs, TrainingData};
 use wishbone::narx::settling;
 use wishbone::narx::weights::{DataFile, WeightsFile};
 use wishbone::physics::reference;
@@ -66,8 +66,8 @@ fn trained_on(file: &WeightsFile) -> Vec<String> {
 }
 
 /// The regenerated training signals of `file`'s network, and the thesis'
-/// 70/15/15 block division of them.
-fn training_data(file: &WeightsFile, model: &NarxModel) -> (TrainingData, Division) {
+/// 70/15/15 block division of each recording.
+fn training_data(file: &WeightsFile, model: &NarxModel) -> (TrainingData, Vec<Division>) {
     let (data, _) = dataset::load(
         regenerated_data(),
         &trained_on(file),
@@ -75,7 +75,11 @@ fn training_data(file: &WeightsFile, model: &NarxModel) -> (TrainingData, Divisi
         &model.output_names,
     )
     .unwrap();
-    let d = divideblock(data.len(), model.net.arch.max_delay(), (0.7, 0.15, 0.15));
+    let d = divide_files(
+        &data.recordings,
+        model.net.arch.max_delay(),
+        (0.7, 0.15, 0.15),
+    );
     (data, d)
 }
 
@@ -123,10 +127,23 @@ fn shipped_weights_reproduce_their_recorded_metrics_on_regenerated_data() {
             );
         }
 
-        let (data, d) = training_data(&file, &model);
-        let ny = model.output_names.len();
-        let sim = model.simulate_from_targets(&data.u, &data.y, d.start);
-        let m = Metrics::of(&sim[d.test.start * ny..], &data.y[d.test.start * ny..], ny);
+        let (data, blocks) = training_data(&file, &model);
+        let (nu, ny) = (model.input_names.len(), model.output_names.len());
+        // Each recording on its own, cut out of the stack: its loop starts
+        // from its own first samples and ends with its test block.
+        let delay = model.net.arch.max_delay();
+        let (mut sim, mut target) = (Vec::new(), Vec::new());
+        for d in &blocks {
+            let (from, to) = (d.start - delay, d.test.end);
+            let out = model.simulate_from_targets(
+                &data.u[from * nu..to * nu],
+                &data.y[from * ny..to * ny],
+                delay,
+            );
+            sim.extend_from_slice(&out[(d.test.start - from) * ny..]);
+            target.extend_from_slice(&data.y[d.test.start * ny..to * ny]);
+        }
+        let m = Metrics::of(&sim, &target, ny);
         let report = &training.report;
         let close = |a: f64, b: f64| {
             (a.is_nan() && b.is_nan()) || (a - b).abs() <= 1e-9 * b.abs().max(1e-12)
@@ -149,9 +166,7 @@ fn shipped_weights_reproduce_their_recorded_metrics_on_regenerated_data() {
         // The step-settling check on the training block, as the procedure
         // ran it (files from before the check record none).
         if let Some(recorded) = report.settling {
-            let train_u = &data.u
-                [d.train.start * model.input_names.len()..d.train.end * model.input_names.len()];
-            let again = settling::check(&model, train_u);
+            let again = settling::check(&model, &train_inputs(&data, &blocks));
             assert_eq!(again.unsettled, recorded.unsettled, "{name}: settling");
             assert!(
                 close(again.worst_swing, recorded.worst_swing),
@@ -173,24 +188,21 @@ fn shipped_networks_settle_after_input_steps() {
         let path = root().join(resource.source);
         let file = WeightsFile::load(&path).unwrap();
         let model = file.to_model(&path).unwrap();
-        let (data, d) = training_data(&file, &model);
-        let nu = model.input_names.len();
-        let check = settling::check(&model, &data.u[d.train.start * nu..d.train.end * nu]);
+        let (data, blocks) = training_data(&file, &model);
+        let check = settling::check(&model, &train_inputs(&data, &blocks));
         assert!(check.settled(), "{}: {check:?}", resource.source);
     }
 }
 
-/// The a_wc network the FMU ships is the thesis procedure's (chapter
-/// 4.3): the best of 50 open-loop restarts of up to 100 + 100 epochs, of
-/// which at least 5 were trained in closed loop, and its file says where
-/// it ran. (q_lca is still the best of 2: both 50-restart runs lost on
-/// suites the selection did not see, `weights/REPORT.md`.)
+/// Every network the FMU ships is the thesis procedure's (chapter 4.3):
+/// the best of 50 open-loop restarts of up to 100 + 100 epochs, of which
+/// at least 5 were trained in closed loop, and its file says where it ran.
 #[test]
-fn shipped_a_wc_is_the_best_of_50_restarts() {
+fn shipped_networks_are_the_best_of_50_restarts() {
     let networks = NarxFmu::RESOURCES
         .iter()
-        .filter(|r| r.source == "weights/a_wc_s_rack.json");
-    assert_eq!(networks.clone().count(), 1);
+        .filter(|r| r.source.starts_with("weights/") && r.name != "envelope.json");
+    assert_eq!(networks.clone().count(), 2, "a_wc and q_lca");
     for resource in networks {
         let file = WeightsFile::load(&root().join(resource.source)).unwrap();
         let t = &file.training;

@@ -40,9 +40,7 @@ fn first_trainbr_step_equals_direct_solve_of_regularised_normal_equations() {
     let d = divideblock(s.len(), 2, (0.7, 0.15, 0.15));
     let win = Window {
         series: &s,
-        start: d.start,
-        train: d.train.clone(),
-        val: d.val.clone(),
+        blocks: std::slice::from_ref(&d),
     };
     let mut net = net0.clone();
     let out = train(
@@ -91,9 +89,7 @@ fn trainlm_returns_the_best_validation_network() {
     let d = divideblock(s.len(), 2, (0.7, 0.15, 0.15));
     let win = Window {
         series: &s,
-        start: d.start,
-        train: d.train.clone(),
-        val: d.val.clone(),
+        blocks: std::slice::from_ref(&d),
     };
     let val = |n: &Narx| sse(n, &s, d.start, d.val.clone(), Loop::Open);
     let trained = |epochs: usize| {
@@ -124,12 +120,12 @@ fn trainlm_returns_the_best_validation_network() {
 #[test]
 fn cl_candidates_limits_closed_loop_training_to_the_best_validating_restarts() {
     let (u, y) = hub_like(3.0, 6);
-    let data = TrainingData {
-        input_names: (0..6).map(|i| format!("u{i}")).collect(),
-        output_names: (0..3).map(|i| format!("y{i}")).collect(),
+    let data = TrainingData::one_recording(
+        (0..6).map(|i| format!("u{i}")).collect(),
+        (0..3).map(|i| format!("y{i}")).collect(),
         u,
         y,
-    };
+    );
     let opts = ProcedureOptions {
         hidden: 2,
         n_u: 1,
@@ -153,4 +149,75 @@ fn cl_candidates_limits_closed_loop_training_to_the_best_validating_restarts() {
             assert_eq!(r.mse_test_cl, r.mse_test_cl_after_ol);
         }
     }
+}
+
+/// Two recordings stacked in time are divided one by one and each runs its
+/// own closed loop: the recorded test figures come out again when each
+/// recording is simulated as a series of its own, from its own first
+/// samples (dividing the stack as one series would put every test sample
+/// in the second recording and run the loop across the joint).
+#[test]
+fn each_recording_is_divided_and_closed_loop_tested_on_its_own() {
+    let (ua, ya) = hub_like(3.0, 6);
+    let (ub, yb) = hub_like(2.0, 9);
+    let (len_a, len_b) = (ua.len() / 6, ub.len() / 6);
+    let data = TrainingData {
+        input_names: (0..6).map(|i| format!("u{i}")).collect(),
+        output_names: (0..3).map(|i| format!("y{i}")).collect(),
+        u: [ua.clone(), ub.clone()].concat(),
+        y: [ya.clone(), yb.clone()].concat(),
+        recordings: vec![len_a, len_b],
+    };
+    let opts = ProcedureOptions {
+        hidden: 2,
+        n_u: 1,
+        n_y: 2,
+        restarts: 1,
+        epochs_ol: 4,
+        epochs_cl: 2,
+        ..ProcedureOptions::thesis()
+    };
+    let t = run(&data, &opts, &|_| {}).unwrap();
+    let delay = 2;
+    let (da, db) = (
+        divideblock(len_a, delay, (0.7, 0.15, 0.15)),
+        divideblock(len_b, delay, (0.7, 0.15, 0.15)),
+    );
+    assert_eq!(t.report.train_samples, da.train.len() + db.train.len());
+
+    let model = &t.model;
+    let (mut sse, mut n) = (0.0, 0);
+    for ((u, y), d) in [(&ua, &ya), (&ub, &yb)].into_iter().zip([&da, &db]) {
+        let sim = model.simulate_from_targets(u, y, delay);
+        let norm = &model.output_norm;
+        let (sim, y) = (norm.apply_all(&sim), norm.apply_all(y));
+        for (a, b) in sim[d.test.start * 3..].iter().zip(&y[d.test.start * 3..]) {
+            sse += (a - b) * (a - b);
+        }
+        n += d.test.len() * 3;
+    }
+    let mse = sse / n as f64;
+    let recorded = t.report.mse_test_cl;
+    assert!(
+        (mse - recorded).abs() <= 1e-9 * recorded,
+        "test MSE {mse} against the recorded {recorded}"
+    );
+}
+
+#[test]
+fn a_recording_too_short_to_divide_is_named() {
+    let (u, y) = hub_like(1.0, 6);
+    let len = u.len() / 6;
+    let data = TrainingData {
+        input_names: (0..6).map(|i| format!("u{i}")).collect(),
+        output_names: (0..3).map(|i| format!("y{i}")).collect(),
+        u: [u.clone(), u[..60].to_vec()].concat(),
+        y: [y.clone(), y[..30].to_vec()].concat(),
+        recordings: vec![len, 10],
+    };
+    let err = run(&data, &ProcedureOptions::thesis(), &|_| {}).unwrap_err();
+    assert_eq!(
+        err.to_string(),
+        "recording 1 has 10 samples, too few: need more than 24 for the delays and a 70/15/15 division"
+    );
 }

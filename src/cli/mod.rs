@@ -34,7 +34,8 @@ pub struct DataArgs {
     /// columns) or a scalar target such as `q_lca`.
     #[arg(long)]
     pub output: String,
-    /// Maneuver names to train on, comma separated.
+    /// Maneuver names to train on, comma separated; each is divided
+    /// 70/15/15 on its own and runs its own closed loop.
     #[arg(long, default_value = "racetrack", value_delimiter = ',')]
     pub files: Vec<String>,
     /// Mapping file (README, "Your own data"): train on `--inputs` and

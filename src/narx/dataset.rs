@@ -54,10 +54,10 @@ pub fn input_columns(with_s_rack: bool) -> Vec<String> {
     v
 }
 
-/// Read the named maneuvers from `dir` and stack them in time. One file is
-/// the intended case (the racetrack lap + mirrored lap); with several, the
-/// joints are jumps the network sees as data. Returns the data and the
-/// files read.
+/// Read the named maneuvers from `dir` and stack them in time, one
+/// recording each: the procedure divides each on its own and never runs
+/// the loop across a joint ([`super::division::divide_files`]). Returns the
+/// data and the files read.
 pub fn load(
     dir: &Path,
     files: &[String],
@@ -105,6 +105,7 @@ pub fn stack(
         output_names: outputs.to_vec(),
         u: Vec::new(),
         y: Vec::new(),
+        recordings: Vec::new(),
     };
     for Pair {
         inputs: (up, ut),
@@ -141,10 +142,11 @@ pub fn stack(
         // drive the step whose result is targets row k + 1: the network maps
         // u(k) .. u(k - n_u), y(k - 1) .. -> y(k) = targets row k + 1, which
         // is exactly what one fmi2DoStep of WishboneNarx computes.
-        for k in 0..ut.len() - 1 {
+        for k in 0..ut.len().saturating_sub(1) {
             data.u.extend(uc.iter().map(|c| c[k]));
             data.y.extend(yc.iter().map(|c| c[k + 1]));
         }
+        data.recordings.push(ut.len().saturating_sub(1));
     }
     Ok(data)
 }

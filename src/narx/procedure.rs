@@ -1,6 +1,7 @@
 //! The thesis training procedure (chapter 4, steps 1–6; `NARX.md`):
-//! normalise on all data, divide block-wise 70/15/15 after the first
-//! `max_delay` samples, and for each of `R` restarts: Nguyen–Widrow
+//! normalise on all data, divide each recording block-wise 70/15/15 after
+//! its first `max_delay` samples ([`super::division`]), and for each of `R`
+//! restarts: Nguyen–Widrow
 //! initialisation, open-loop training, close the loop and test,
 //! closed-loop training, test; keep the network with the best closed-loop
 //! test MSE among those that pass the step-settling check
@@ -22,7 +23,7 @@ use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use super::division::{divideblock, Division};
+use super::division::{divide_files, Division};
 use super::gram::Precision;
 use super::init::initnw;
 use super::mapminmax::MapMinMax;
@@ -41,9 +42,29 @@ pub struct TrainingData {
     pub u: Vec<f64>,
     /// `y[k * N_y + c]`.
     pub y: Vec<f64>,
+    /// Samples of each recording stacked in `u` and `y`, in order: each is
+    /// divided on its own and runs its own closed loop.
+    pub recordings: Vec<usize>,
 }
 
 impl TrainingData {
+    /// The signals of one recording.
+    pub fn one_recording(
+        input_names: Vec<String>,
+        output_names: Vec<String>,
+        u: Vec<f64>,
+        y: Vec<f64>,
+    ) -> Self {
+        let len = u.len() / input_names.len().max(1);
+        Self {
+            input_names,
+            output_names,
+            u,
+            y,
+            recordings: vec![len],
+        }
+    }
+
     pub fn len(&self) -> usize {
         self.u.len() / self.input_names.len().max(1)
     }
@@ -248,9 +269,15 @@ pub enum ProcedureError {
     #[error("invalid architecture: {0}")]
     Architecture(String),
     #[error(
-        "{len} samples are too few: need more than {need} for the delays and a 70/15/15 division"
+        "recording {index} has {len} samples, too few: need more than {need} for the delays and a 70/15/15 division"
     )]
-    TooShort { len: usize, need: usize },
+    TooShort {
+        index: usize,
+        len: usize,
+        need: usize,
+    },
+    #[error("the recordings have {sum} samples in all but the data {len}")]
+    Recordings { sum: usize, len: usize },
     #[error("inputs have {u} values and outputs {y}, not whole rows of {nu} and {ny} channels of equal length")]
     Shape {
         u: usize,
@@ -264,10 +291,15 @@ pub enum ProcedureError {
     AllDiverged,
 }
 
+/// Error terms in the test blocks of `blocks`.
+fn test_len(blocks: &[Division]) -> usize {
+    blocks.iter().map(|d| d.test.len()).sum()
+}
+
 /// Closed-loop test MSE (normalised) of `net`; non-finite becomes +inf.
-fn cl_test_mse(net: &Narx, s: &Series, d: &Division) -> f64 {
-    let v = train::sse(net, s, d.start, d.test.clone(), Loop::Closed)
-        / (d.test.len() * s.n_outputs) as f64;
+fn cl_test_mse(net: &Narx, s: &Series, blocks: &[Division]) -> f64 {
+    let v = train::sse_over(net, s, blocks, |d| d.test.clone(), Loop::Closed)
+        / (test_len(blocks) * s.n_outputs) as f64;
     if v.is_finite() {
         v
     } else {
@@ -275,11 +307,35 @@ fn cl_test_mse(net: &Narx, s: &Series, d: &Division) -> f64 {
     }
 }
 
-/// Closed-loop overall nMAE of `net` on the test block, physical units.
-fn test_nmae(net: &Narx, output_norm: &MapMinMax, s: &Series, d: &Division) -> f64 {
+/// The closed-loop outputs on the test blocks, each recording's loop
+/// running from its own start, and their targets `y`, both stacked over
+/// the recordings. `simulate(start, end)` runs the loop from `start`
+/// (earlier delay states from the targets) and returns samples `..end`.
+pub fn test_blocks(
+    blocks: &[Division],
+    y: &[f64],
+    ny: usize,
+    simulate: impl Fn(usize, usize) -> Vec<f64>,
+) -> (Vec<f64>, Vec<f64>) {
+    let (mut sim, mut target) = (Vec::new(), Vec::new());
+    for d in blocks {
+        let out = simulate(d.start, d.test.end);
+        sim.extend_from_slice(&out[d.test.start * ny..d.test.end * ny]);
+        target.extend_from_slice(&y[d.test.start * ny..d.test.end * ny]);
+    }
+    (sim, target)
+}
+
+/// Closed-loop overall nMAE of `net` on the test blocks, physical units.
+fn test_nmae(net: &Narx, output_norm: &MapMinMax, s: &Series, blocks: &[Division]) -> f64 {
     let ny = s.n_outputs;
-    let sim = output_norm.reverse_all(&net.simulate_closed_loop(s, d.start)[d.test.start * ny..]);
-    let target = output_norm.reverse_all(&s.y[d.test.start * ny..]);
+    let (sim, target) = test_blocks(blocks, &s.y, ny, |start, end| {
+        net.simulate_closed_loop_until(s, start, end)
+    });
+    let (sim, target) = (
+        output_norm.reverse_all(&sim),
+        output_norm.reverse_all(&target),
+    );
     let v = Metrics::of(&sim, &target, ny).nmae_overall();
     if v.is_finite() {
         v
@@ -324,7 +380,8 @@ pub struct Setup<'a> {
     input_norm: MapMinMax,
     output_norm: MapMinMax,
     series: Series,
-    d: Division,
+    /// One division per recording.
+    blocks: Vec<Division>,
     ol_opts: TrainOptions,
     cl_opts: TrainOptions,
     input_envelope: Envelope,
@@ -358,9 +415,13 @@ impl<'a> Setup<'a> {
             });
         }
         let len = data.len();
+        let sum = data.recordings.iter().sum();
+        if sum != len {
+            return Err(ProcedureError::Recordings { sum, len });
+        }
         let need = arch.max_delay() + 20;
-        if len <= need {
-            return Err(ProcedureError::TooShort { len, need });
+        if let Some((index, &len)) = data.recordings.iter().enumerate().find(|(_, &l)| l <= need) {
+            return Err(ProcedureError::TooShort { index, len, need });
         }
         let input_norm = MapMinMax::fit(&data.u, nu);
         let output_norm = MapMinMax::fit(&data.y, ny);
@@ -370,14 +431,14 @@ impl<'a> Setup<'a> {
             n_inputs: nu,
             n_outputs: ny,
         };
-        let d = divideblock(len, arch.max_delay(), (0.7, 0.15, 0.15));
+        let blocks = divide_files(&data.recordings, arch.max_delay(), (0.7, 0.15, 0.15));
         let mut ol_opts = TrainOptions::new(opts.algorithm, opts.epochs_ol);
         ol_opts.time_limit = opts.time_limit;
         ol_opts.gram = opts.gram;
         let mut cl_opts = TrainOptions::new(opts.algorithm, opts.epochs_cl);
         cl_opts.time_limit = opts.time_limit;
         cl_opts.gram = opts.gram;
-        let input_envelope = Envelope::of(&data.u[d.train.start * nu..d.train.end * nu], nu);
+        let input_envelope = Envelope::of(&train_inputs(data, &blocks), nu);
         Ok(Self {
             data,
             opts: opts.clone(),
@@ -385,7 +446,7 @@ impl<'a> Setup<'a> {
             input_norm,
             output_norm,
             series,
-            d,
+            blocks,
             ol_opts,
             cl_opts,
             input_envelope,
@@ -395,15 +456,8 @@ impl<'a> Setup<'a> {
     fn window(&self) -> Window<'_> {
         Window {
             series: &self.series,
-            start: self.d.start,
-            train: self.d.train.clone(),
-            val: self.d.val.clone(),
+            blocks: &self.blocks,
         }
-    }
-
-    fn train_u(&self) -> &[f64] {
-        let nu = self.arch.n_inputs;
-        &self.data.u[self.d.train.start * nu..self.d.train.end * nu]
     }
 
     fn model_of(&self, net: Narx) -> NarxModel {
@@ -418,13 +472,16 @@ impl<'a> Setup<'a> {
     }
 
     fn settling_of(&self, net: &Narx) -> Settling {
-        settling::check(&self.model_of(net.clone()), self.train_u())
+        settling::check(
+            &self.model_of(net.clone()),
+            &train_inputs(self.data, &self.blocks),
+        )
     }
 
     /// Phase 1 of `restart`: Nguyen–Widrow weights from ChaCha8 stream
     /// `restart` of the seed, open-loop training, close the loop and test.
     pub fn open_loop(&self, restart: usize, on_event: &(dyn Fn(&Event) + Sync)) -> Opened {
-        let (series, d) = (&self.series, &self.d);
+        let (series, blocks) = (&self.series, &self.blocks[..]);
         let mut rng = ChaCha8Rng::seed_from_u64(self.opts.seed);
         rng.set_stream(restart as u64);
         let mut net = initnw(self.arch, &mut rng);
@@ -447,10 +504,11 @@ impl<'a> Setup<'a> {
             epochs: ol.epochs,
             max_epochs: self.opts.epochs_ol,
         });
-        let n_test = (d.test.len() * self.arch.n_outputs) as f64;
-        let mse_test_ol = train::sse(&net, series, d.start, d.test.clone(), Loop::Open) / n_test;
-        let mse_after_ol = cl_test_mse(&net, series, d);
-        let val = train::sse(&net, series, d.start, d.val.clone(), Loop::Closed);
+        let n_test = (test_len(blocks) * self.arch.n_outputs) as f64;
+        let mse_test_ol =
+            train::sse_over(&net, series, blocks, |d| d.test.clone(), Loop::Open) / n_test;
+        let mse_after_ol = cl_test_mse(&net, series, blocks);
+        let val = train::sse_over(&net, series, blocks, |d| d.val.clone(), Loop::Closed);
         Opened {
             restart,
             weights: net.w,
@@ -471,7 +529,7 @@ impl<'a> Setup<'a> {
         selected: bool,
         on_event: &(dyn Fn(&Event) + Sync),
     ) -> Finished {
-        let (series, d) = (&self.series, &self.d);
+        let (series, blocks) = (&self.series, &self.blocks[..]);
         let restart = opened.restart;
         let mse_after_ol = opened.mse_test_cl_after_ol;
         let net = Narx::new(self.arch, opened.weights);
@@ -496,7 +554,7 @@ impl<'a> Setup<'a> {
                 epochs: cl.epochs,
                 max_epochs: self.opts.epochs_cl,
             });
-            let mse_cl = cl_test_mse(&cl_net, series, d);
+            let mse_cl = cl_test_mse(&cl_net, series, blocks);
             let (s_cl, s_ol) = (self.settling_of(&cl_net), self.settling_of(&net));
             let keep_cl = match (s_cl.settled(), s_ol.settled()) {
                 (true, false) => true,
@@ -518,7 +576,7 @@ impl<'a> Setup<'a> {
             let s_ol = self.settling_of(&net);
             (net, None, mse_after_ol, false, s_ol)
         };
-        let nmae_test_cl = test_nmae(&kept, &self.output_norm, series, d);
+        let nmae_test_cl = test_nmae(&kept, &self.output_norm, series, blocks);
         Finished {
             weights: kept.w,
             summary: RestartSummary {
@@ -554,7 +612,7 @@ impl<'a> Setup<'a> {
             .ok_or(ProcedureError::AllDiverged)?;
         let summary = finished[best].summary.clone();
         let model = self.model_of(Narx::new(self.arch, finished[best].weights.clone()));
-        let report = report(&model, self.data, &self.d, &self.opts, &summary, wall);
+        let report = report(&model, self.data, &self.blocks, &self.opts, &summary, wall);
         Ok(Trained {
             model,
             report,
@@ -602,17 +660,30 @@ pub fn run(
     setup.finish(finished, clock.elapsed().as_secs_f64())
 }
 
+/// The inputs of every recording's training block, stacked: the settling
+/// check steps between them and the envelope spans them.
+pub fn train_inputs(data: &TrainingData, blocks: &[Division]) -> Vec<f64> {
+    let nu = data.input_names.len();
+    blocks
+        .iter()
+        .flat_map(|d| &data.u[d.train.start * nu..d.train.end * nu])
+        .copied()
+        .collect()
+}
+
 fn report(
     model: &NarxModel,
     data: &TrainingData,
-    d: &Division,
+    blocks: &[Division],
     opts: &ProcedureOptions,
     s: &RestartSummary,
     wall: f64,
 ) -> Report {
-    let ny = model.net.arch.n_outputs;
-    let sim = model.simulate_from_targets(&data.u, &data.y, d.start);
-    let m = Metrics::of(&sim[d.test.start * ny..], &data.y[d.test.start * ny..], ny);
+    let (nu, ny) = (model.net.arch.n_inputs, model.net.arch.n_outputs);
+    let (sim, target) = test_blocks(blocks, &data.y, ny, |start, end| {
+        model.simulate_from_targets(&data.u[..end * nu], &data.y[..end * ny], start)
+    });
+    let m = Metrics::of(&sim, &target, ny);
     let phase_cl = s.closed_loop.as_ref().filter(|_| s.kept_closed_loop);
     Report {
         outputs: model.output_names.clone(),
@@ -638,7 +709,7 @@ fn report(
         time_ol_s: s.open_loop.seconds,
         time_cl_s: s.closed_loop.as_ref().map_or(0.0, |c| c.seconds),
         time_total_s: wall,
-        train_samples: d.train.len(),
+        train_samples: blocks.iter().map(|d| d.train.len()).sum(),
         settling: s.settling,
     }
 }

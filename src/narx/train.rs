@@ -14,6 +14,7 @@ use std::time::{Duration, Instant};
 use nalgebra::{DVector, SymmetricEigen};
 use serde::{Deserialize, Serialize};
 
+use super::division::Division;
 use super::gram::Precision;
 use super::jacobian::{closed_loop_normal, open_loop_normal, Normal};
 use super::network::{Narx, Series};
@@ -86,15 +87,19 @@ impl TrainOptions {
     }
 }
 
-/// Where the error terms come from.
+/// Where the error terms come from: the training blocks (and the
+/// validation blocks, used by `trainlm`) of every recording in `series`,
+/// each with its own closed loop from its own `start`.
 #[derive(Debug, Clone)]
 pub struct Window<'a> {
     pub series: &'a Series,
-    /// First free-running / predicted sample (delay states before it).
-    pub start: usize,
-    pub train: Range<usize>,
-    /// Validation block (used by `trainlm`).
-    pub val: Range<usize>,
+    pub blocks: &'a [Division],
+}
+
+impl Window<'_> {
+    fn train_len(&self) -> usize {
+        self.blocks.iter().map(|d| d.train.len()).sum()
+    }
 }
 
 /// Why training stopped.
@@ -133,11 +138,38 @@ pub struct Outcome {
     pub seconds: f64,
 }
 
+/// The normal equations of all training blocks: those of each recording,
+/// summed (the error terms of different recordings are independent rows
+/// of one `J`).
 fn normal(net: &Narx, win: &Window, mode: Loop, gram: Precision) -> Normal {
-    match mode {
-        Loop::Open => open_loop_normal(net, win.series, win.train.clone(), gram),
-        Loop::Closed => closed_loop_normal(net, win.series, win.start, win.train.clone(), gram),
+    let of = |d: &Division| match mode {
+        Loop::Open => open_loop_normal(net, win.series, d.train.clone(), gram),
+        Loop::Closed => closed_loop_normal(net, win.series, d.start, d.train.clone(), gram),
+    };
+    let mut blocks = win.blocks.iter();
+    let mut sum = of(blocks.next().expect("a window has a recording"));
+    for d in blocks {
+        let more = of(d);
+        sum.jtj += more.jtj;
+        sum.jte += more.jte;
+        sum.sse += more.sse;
+        sum.n_errors += more.n_errors;
     }
+    sum
+}
+
+/// [`sse`] over one block of every recording (`block` picks it).
+pub fn sse_over(
+    net: &Narx,
+    series: &Series,
+    blocks: &[Division],
+    block: impl Fn(&Division) -> Range<usize>,
+    mode: Loop,
+) -> f64 {
+    blocks
+        .iter()
+        .map(|d| sse(net, series, d.start, block(d), mode))
+        .sum()
 }
 
 /// Sum of squared errors of `w` over `range` (validation or training).
@@ -176,18 +208,18 @@ pub fn train(
             arch: net.arch,
             w: w.to_vec(),
         };
-        sse(&trial, win.series, win.start, win.train.clone(), mode)
+        sse_over(&trial, win.series, win.blocks, |d| d.train.clone(), mode)
     };
     let val_sse = |w: &[f64]| {
         let trial = Narx {
             arch: net.arch,
             w: w.to_vec(),
         };
-        sse(&trial, win.series, win.start, win.val.clone(), mode)
+        sse_over(&trial, win.series, win.blocks, |d| d.val.clone(), mode)
     };
     let br = opts.algorithm == Algorithm::Trainbr;
     let mut mu = if br { 0.005 } else { 0.001 };
-    let n = (win.train.len() * net.arch.n_outputs) as f64;
+    let n = (win.train_len() * net.arch.n_outputs) as f64;
     let mut sse_w = trial_sse(&net.w);
     let mut ssw: f64 = net.w.iter().map(|v| v * v).sum();
     // trainbr hyperparameters (trainlm: alpha = 0, beta = 1).

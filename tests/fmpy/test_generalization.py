@@ -22,9 +22,9 @@ import compare
 SUITE = compare.SUITES["generalization"]
 
 #: nMAE from t = 0 and from t = 1 s that every event must stay under
-#: (measured worst: F_lcas 0.0025 on slalom_60, v_wc 0.0018 on iso_c_80,
-#: r_wc and q_lca 0.0024 on cleats_30, a_wc 0.0123 on iso_d_30; the
-#: issue's targets a_wc 0.02, F_lcas 0.005, v_wc 0.02, r_wc 0.01).
+#: (measured worst: F_lcas 0.0026 and v_wc 0.0028 on iso_c_80, r_wc and
+#: q_lca 0.0016 on cleats_30, a_wc 0.0123 on iso_d_30; the issue's targets
+#: a_wc 0.02, F_lcas 0.005, v_wc 0.02, r_wc 0.01).
 LIMITS = {"a_wc": 0.02, "F_lcas": 0.004, "v_wc": 0.005, "r_wc": 0.005, "q_lca": 0.005, "l_sd": 0.005,
           "toe": 0.005, "camber": 0.005}
 FMU_DIR = compare.ROOT / "target" / "fmu"
