@@ -6,7 +6,11 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
-echo "== Python venv (.venv) with tests/fmpy/requirements.txt and ray/requirements.txt"
+# Each stage's heading with the seconds since the start, so that a CI log
+# shows where the time goes.
+stage() { echo "== [${SECONDS} s] $*"; }
+
+stage "Python venv (.venv) with tests/fmpy/requirements.txt and ray/requirements.txt"
 # First: `cargo test` runs `wishbone pipeline`, whose comparison stage
 # runs compare.py with it (tests/pipeline.rs).
 PYTHON="${PYTHON:-python3}"
@@ -26,13 +30,13 @@ done
 
 # Release profile throughout: the tests run the physics, the trainer and
 # the maneuvers on real data sizes, and share their build with fmu-build.
-echo "== cargo test --workspace --release"
+stage "cargo test --workspace --release"
 cargo test --workspace --release
 
-echo "== checked-in modelDescription/ and README tables against the models"
+stage "checked-in modelDescription/ and README tables against the models"
 cargo run --release -q -p fmu-build -- --check
 
-echo "== fmi-sim, the second FMI importer (crates.io), into target/tools/"
+stage "fmi-sim, the second FMI importer (crates.io), into target/tools/"
 # Built once per machine (about 10 min of CPU); its fmi-sys runs bindgen,
 # which needs libclang: the PyPI wheel in .venv has the library but not
 # clang's builtin headers (stddef.h), so gcc's are put on the path.
@@ -44,17 +48,17 @@ if ! grep -qs "^\"fmi-sim $FMI_SIM_VERSION " target/tools/.crates.toml; then
         cargo install --locked --root target/tools fmi-sim --version "$FMI_SIM_VERSION"
 fi
 
-echo "== FMUs: target/fmu/ (linux64 + win64), target/fmu/aarch64/ and target/fmu-fixture/ (test-only fixture)"
+stage "FMUs: target/fmu/ (linux64 + win64), target/fmu/aarch64/ and target/fmu-fixture/ (test-only fixture)"
 cargo run --release -q -p fmu-build
 cargo run --release -q -p fmu-build -- --fixture
 
-echo "== fmi-fuzz: the FMUs' C ABI (tests/fmi-fuzz): random call sequences, 64 threads"
+stage "fmi-fuzz: the FMUs' C ABI (tests/fmi-fuzz): random call sequences, 64 threads"
 cargo build --release -q -p wishbone-fmi-fuzz
 fuzz=target/release/fmi-fuzz
 "$fuzz" fuzz --seed 1 --sequences 100000 --timeout 20 target/fmu/*.fmu
 "$fuzz" threads --threads 64 --ticks 3000 target/fmu/*.fmu
 
-echo "== valgrind memcheck: the fuzzer and 1000 instantiate/free cycles per FMU"
+stage "valgrind memcheck: the fuzzer and 1000 instantiate/free cycles per FMU"
 # Only definite and indirect leaks count: Rust's std keeps a few bytes
 # still reachable until exit.
 if command -v valgrind >/dev/null; then
@@ -66,7 +70,7 @@ else
     echo "SKIPPED: valgrind is not installed (apt-get install valgrind; .ci/run installs it)"
 fi
 
-echo "== maneuver hub loads and physics targets (target/data/), the generalization suite (target/data/generalization/), for the comparisons"
+stage "maneuver hub loads and physics targets (target/data/), the generalization suite (target/data/generalization/), for the comparisons"
 cargo build --release -q --bin wishbone
 target/release/wishbone maneuvers --out target/data --no-plots
 target/release/wishbone generalization --out target/data/generalization --no-plots
@@ -76,17 +80,18 @@ for f in target/data/*.csv; do
 done
 target/release/wishbone reference "${maneuvers[@]}"
 
-echo "== the rear axle end to end: wishbone pipeline, quick budget -> target/pipeline/rear_left/ (pytest runs the fmpy harness on its FMUs)"
+stage "the rear axle end to end: wishbone pipeline, quick budget -> target/pipeline/rear_left/ (pytest runs the fmpy harness on its FMUs)"
 target/release/wishbone pipeline --geometry src/physics/rear_left.json --out target/pipeline/rear_left \
     --identifier WishboneRear --budget quick --threads 2
 
-echo "== win64 under wine and aarch64 under qemu-user against linux64, one C master (tests/cross)"
+stage "win64 under wine and aarch64 under qemu-user against linux64, one C master (tests/cross)"
 bash tests/cross/run.sh
 
-echo "== pytest tests/fmpy"
+stage "pytest tests/fmpy"
 # The fixture FMU is always there, so pytest never collects nothing (exit 5).
 .venv/bin/python -m pytest tests/fmpy -q -p no:cacheprovider
 
-echo "== pytest tests/ray: train and search --cluster on a local Ray cluster against in-process"
+stage "pytest tests/ray: train and search --cluster on a local Ray cluster against in-process"
 # Offline: no dashboard, no usage stats; about 1.5 min on two cores.
 RAY_USAGE_STATS_ENABLED=0 .venv/bin/python -m pytest tests/ray -q -p no:cacheprovider
+stage "every test passed"
