@@ -122,6 +122,40 @@ fn missing_target_column_is_reported_with_file_and_name() {
     );
 }
 
+/// A recording too short for the delays and the division is named by its
+/// file, whichever of the `--files` it is.
+#[test]
+fn a_recording_too_short_to_train_is_named_by_its_file() {
+    let dir = tmp("short");
+    write_data(&dir);
+    // The racetrack's header and first 11 rows: 10 samples once the
+    // targets are shifted by one step.
+    for (from, to) in [
+        ("racetrack.csv", "short.csv"),
+        ("racetrack.targets.csv", "short.targets.csv"),
+    ] {
+        let text = std::fs::read_to_string(dir.join(from)).unwrap();
+        let head: Vec<&str> = text.lines().take(12).collect();
+        std::fs::write(dir.join(to), head.join("\n") + "\n").unwrap();
+    }
+    let output = Command::new(env!("CARGO_BIN_EXE_wishbone"))
+        .args(["train", "--output", "a_wc", "--files", "racetrack,short"])
+        .arg("--data")
+        .arg(&dir)
+        .arg("--out")
+        .arg(dir.join("a_wc.json"))
+        .output()
+        .unwrap();
+    assert!(!output.status.success());
+    let err = String::from_utf8_lossy(&output.stderr);
+    let want = format!(
+        "{}: recording 1 has 10 samples, too few",
+        dir.join("short.csv").display()
+    );
+    assert!(err.contains(&want), "{err}");
+    assert!(!dir.join("a_wc.json").exists(), "nothing written");
+}
+
 #[test]
 fn search_resumes_from_its_cache_without_retraining() {
     let dir = tmp("search");

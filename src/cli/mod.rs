@@ -20,7 +20,7 @@ use clap::Args;
 use serde::{Deserialize, Serialize};
 use wishbone::import::{import, ColumnMap};
 use wishbone::narx::dataset::{self, Pair};
-use wishbone::narx::procedure::TrainingData;
+use wishbone::narx::procedure::{ProcedureError, TrainingData};
 
 /// The arguments `train` and `search` share: which training signals (our
 /// files, or the user's through a mapping file), and the worker-thread
@@ -57,6 +57,30 @@ pub struct DataArgs {
 }
 
 impl DataArgs {
+    /// The inputs file of recording `index` of what [`DataArgs::load`]
+    /// stacks, for error messages.
+    fn recording_file(&self, index: usize) -> PathBuf {
+        match &self.map {
+            Some(_) => self.inputs.get(index).cloned().unwrap_or_default(),
+            None => self.data.join(format!(
+                "{}.csv",
+                self.files.get(index).map_or("", String::as_str)
+            )),
+        }
+    }
+
+    /// A procedure error of the data loaded, naming the file of the
+    /// recording it is about.
+    pub fn training_error(&self, e: ProcedureError) -> anyhow::Error {
+        let e = match e {
+            ProcedureError::TooShort { index, .. } => {
+                anyhow::anyhow!("{}: {e}", self.recording_file(index).display())
+            }
+            e => anyhow::Error::new(e),
+        };
+        e.context("training")
+    }
+
     /// Set up the thread pool and load the training signals. Returns the
     /// data and the files read (with `--map`: the map, then each pair).
     pub fn load(&self) -> anyhow::Result<(TrainingData, Vec<PathBuf>)> {

@@ -137,7 +137,8 @@ pub fn run(args: TrainArgs) -> anyhow::Result<()> {
             epochs, max_epochs, ..
         } => bar.inc(max_epochs.saturating_sub(epochs) as u64),
     };
-    let trained = procedure::run(&data, &opts, &on_event).context("training")?;
+    let trained =
+        procedure::run(&data, &opts, &on_event).map_err(|e| args.data.training_error(e))?;
     bar.finish_and_clear();
     let (table, paths) = write_outputs(
         &args,
@@ -201,7 +202,7 @@ fn write_outputs(
 /// Phase 1 of one restart, as a cluster task.
 pub fn open_loop_task(args: &TrainArgs, restart: usize) -> anyhow::Result<Opened> {
     let (data, _) = args.data.load()?;
-    let setup = Setup::new(&data, &options(args)).context("training")?;
+    let setup = Setup::new(&data, &options(args)).map_err(|e| args.data.training_error(e))?;
     Ok(setup.open_loop(restart, &|_| {}))
 }
 
@@ -212,7 +213,7 @@ pub fn closed_loop_task(
     selected: bool,
 ) -> anyhow::Result<Finished> {
     let (data, _) = args.data.load()?;
-    let setup = Setup::new(&data, &options(args)).context("training")?;
+    let setup = Setup::new(&data, &options(args)).map_err(|e| args.data.training_error(e))?;
     Ok(setup.closed_loop(opened, selected, &|_| {}))
 }
 
@@ -232,7 +233,7 @@ fn cl_name(restart: usize) -> String {
 fn plan(args: &TrainArgs, dir: &Path) -> anyhow::Result<()> {
     let (data, files) = args.data.load()?;
     let opts = options(args);
-    let setup = Setup::new(&data, &opts).context("training")?;
+    let setup = Setup::new(&data, &opts).map_err(|e| args.data.training_error(e))?;
     // What the results depend on: not where they are written, nor how
     // they are run.
     let mut config = args.clone();
