@@ -37,15 +37,18 @@ stage "checked-in modelDescription/ and README tables against the models"
 cargo run --release -q -p fmu-build -- --check
 
 stage "fmi-sim, the second FMI importer (crates.io), into target/tools/"
-# Built once per machine (about 10 min of CPU); its fmi-sys runs bindgen,
-# which needs libclang: the PyPI wheel in .venv has the library but not
-# clang's builtin headers (stddef.h), so gcc's are put on the path.
+# Built once per machine; its fmi-sys runs bindgen, which needs libclang:
+# the PyPI wheel in .venv has the library but not clang's builtin headers
+# (stddef.h), so gcc's are put on the path. An unoptimised build without
+# debug info: on the 2-vCPU EPYC it built in 152 s, while the optimised
+# build took 460 s in CI. It made test_second_importer.py 2.6 s slower
+# (4.5 s against 1.9 s).
 FMI_SIM_VERSION=0.7.0
 if ! grep -qs "^\"fmi-sim $FMI_SIM_VERSION " target/tools/.crates.toml; then
     LIBCLANG_PATH="$(.venv/bin/python -c 'import clang, os; print(os.path.join(os.path.dirname(clang.__file__), "native"))')" \
     BINDGEN_EXTRA_CLANG_ARGS="-isystem $(gcc -print-file-name=include)" \
-    CARGO_TARGET_DIR=target/tools-build \
-        cargo install --locked --root target/tools fmi-sim --version "$FMI_SIM_VERSION"
+    CARGO_TARGET_DIR=target/tools-build CARGO_PROFILE_DEV_DEBUG=0 \
+        cargo install --locked --debug --root target/tools fmi-sim --version "$FMI_SIM_VERSION"
 fi
 
 stage "FMUs: target/fmu/ (linux64 + win64), target/fmu/aarch64/ and target/fmu-fixture/ (test-only fixture)"
