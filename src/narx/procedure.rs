@@ -311,7 +311,7 @@ fn cl_test_mse(net: &Narx, s: &Series, blocks: &[Division]) -> f64 {
 /// running from its own start, and their targets `y`, both stacked over
 /// the recordings. `simulate(start, end)` runs the loop from `start`
 /// (earlier delay states from the targets) and returns samples `..end`.
-pub fn test_blocks(
+fn test_blocks(
     blocks: &[Division],
     y: &[f64],
     ny: usize,
@@ -382,6 +382,9 @@ pub struct Setup<'a> {
     series: Series,
     /// One division per recording.
     blocks: Vec<Division>,
+    /// The inputs of every training block, stacked ([`train_inputs`]):
+    /// what the settling check steps between, gathered once.
+    train_u: Vec<f64>,
     ol_opts: TrainOptions,
     cl_opts: TrainOptions,
     input_envelope: Envelope,
@@ -438,7 +441,8 @@ impl<'a> Setup<'a> {
         let mut cl_opts = TrainOptions::new(opts.algorithm, opts.epochs_cl);
         cl_opts.time_limit = opts.time_limit;
         cl_opts.gram = opts.gram;
-        let input_envelope = Envelope::of(&train_inputs(data, &blocks), nu);
+        let train_u = train_inputs(data, &blocks);
+        let input_envelope = Envelope::of(&train_u, nu);
         Ok(Self {
             data,
             opts: opts.clone(),
@@ -447,6 +451,7 @@ impl<'a> Setup<'a> {
             output_norm,
             series,
             blocks,
+            train_u,
             ol_opts,
             cl_opts,
             input_envelope,
@@ -472,10 +477,7 @@ impl<'a> Setup<'a> {
     }
 
     fn settling_of(&self, net: &Narx) -> Settling {
-        settling::check(
-            &self.model_of(net.clone()),
-            &train_inputs(self.data, &self.blocks),
-        )
+        settling::check(&self.model_of(net.clone()), &self.train_u)
     }
 
     /// Phase 1 of `restart`: Nguyen–Widrow weights from ChaCha8 stream
