@@ -26,7 +26,7 @@ LIMITS = {"a_wc": 0.02, "F_lcas": 0.003, "v_wc": 0.005,
 
 #: Thesis Table 5-2 cells (from t = 1 s) the shipped model must beat: all of
 #: F_lcas and v_wc, and a_wc but on dlc_30 and dlc_50, which it loses
-#: (0.1080 and 0.0335 against 0.0025 and 0.0049: there a_wc_z spans only
+#: (0.1080 and 0.0336 against 0.0025 and 0.0049: there a_wc_z spans only
 #: 0.024 m/s2, the wheel's answer to the 20 um steps of the quantized
 #: steering command; weights/REPORT.md).
 BEATS_THESIS = ["F_lcas", "v_wc", "a_wc"]

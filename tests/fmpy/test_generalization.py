@@ -82,9 +82,10 @@ def test_outputs_through_the_kinematics_generalize(results, group):
 def test_the_envelope_monitor_flags_novel_combinations_and_few_good_samples(results):
     # The slalom combines loads the racetrack never does (measured: in the
     # envelope 62.6 % of the time). Over the suite the flag falls on large
-    # errors far more often than on good samples (measured 37.3 % against
-    # 5.4 %; the flags are those of a worse a_wc before its projection,
-    # 16.9 % against 3.8 %: the samples it made good are still flagged).
+    # errors far more often than on good samples (measured 56.2 % against
+    # 6.8 %; the flags depend on the inputs only, so as the outputs got
+    # better, flagged samples became good: 16.9 % against 3.8 % before the
+    # a_wc projection, 37.3 % against 5.4 % with the best-of-2 q_lca).
     assert results["slalom_60"]["in_envelope_fraction"] < 0.8
     total = {k: sum(r["monitor"][k] for r in results.values())
              for k in ("large", "large_flagged", "good", "good_flagged")}
