@@ -4,24 +4,87 @@
 //! equals the left one mirrored to round-off; the right NARX (the left
 //! networks on mirrored inputs, outputs mirrored) equals the left one
 //! mirrored to the bit. Both through the FMU structs the cdylib exports,
-//! instantiated from a resources directory as an importer would.
+//! instantiated from a resources directory as an importer would, on a car
+//! that moves (the chassis motion's angular velocity and acceleration are
+//! axial vectors), with the loads on the chassis among the outputs.
 
 use std::path::{Path, PathBuf};
 
 use wishbone::fmi::model::Model;
-use wishbone::interface::{Side, MIRROR_INPUTS, MIRROR_OUTPUTS};
+use wishbone::interface::{
+    input_slot, Side, CHASSIS_INPUTS, CHASSIS_OUTPUT_NAMES, HUB_INPUTS, MIRROR_INPUTS,
+    MIRROR_OUTPUTS, VR_CHASSIS_OUTPUT0,
+};
 use wishbone::maneuvers::{generate, DEFAULT_SEED};
 use wishbone::narx::fmu::NarxFmu;
 use wishbone::physics::fmu::PhysicsFmu;
 use wishbone::physics::params::{DEFAULT_JSON, REAR_LEFT_JSON};
 
+/// Inputs and outputs of both FMUs.
+const N_IN: usize = 16;
+const N_OUT: usize = 40;
+
 /// The hub loads and rack command of dlc_50 (the double lane change at
-/// 50 km/h, steering both ways), row by row in FMU input order.
-fn dlc_50() -> Vec<[f64; 7]> {
+/// 50 km/h, steering both ways), row by row in FMU input order, on a body
+/// that heaves, rolls, pitches and yaws (a lively synthetic motion).
+fn dlc_50() -> Vec<[f64; N_IN]> {
     let r = generate("dlc_50", DEFAULT_SEED).unwrap().record;
     (0..r.s_rack.len())
-        .map(|k| std::array::from_fn(|c| if c < 6 { r.hub_fl[c][k] } else { r.s_rack[k] }))
+        .map(|k| {
+            let w = |f: f64| (2.0 * std::f64::consts::PI * f * k as f64 * 1e-3).sin();
+            let chassis = [
+                -3.0 * w(0.4),
+                5.0 * w(0.25),
+                9.81 + 2.0 * w(1.7),
+                0.3 * w(0.9),
+                -0.2 * w(0.6),
+                0.5 * w(0.25),
+                2.0 * w(1.3),
+                -1.5 * w(0.7),
+                1.0 * w(0.5),
+            ];
+            std::array::from_fn(|c| match c {
+                0..=5 => r.hub_fl[c][k],
+                6 => r.s_rack[k],
+                _ => chassis[c - 7],
+            })
+        })
         .collect()
+}
+
+/// Value references of the inputs in [`N_IN`] order, and of the outputs:
+/// a_wc .. camber, then the loads on the chassis.
+fn input_vrs() -> [u32; N_IN] {
+    let vrs: Vec<u32> = HUB_INPUTS
+        .iter()
+        .chain(&CHASSIS_INPUTS)
+        .map(|v| v.vr)
+        .collect();
+    vrs.try_into().unwrap()
+}
+fn output_vr(i: usize) -> u32 {
+    if i < 16 {
+        7 + i as u32
+    } else {
+        VR_CHASSIS_OUTPUT0 + (i - 16) as u32
+    }
+}
+
+/// Output `i` of the left corner as the right corner reports it.
+fn mirror_output(i: usize, y: f64) -> f64 {
+    if i < 16 {
+        Side::Right.from_left_output(i, y)
+    } else {
+        Side::Right.from_left_chassis_load(i - 16, y)
+    }
+}
+
+fn output_name(i: usize) -> &'static str {
+    if i < 16 {
+        MIRROR_OUTPUTS[i].0
+    } else {
+        CHASSIS_OUTPUT_NAMES[i - 16]
+    }
 }
 
 /// A suspension file with `"side"` set.
@@ -44,14 +107,14 @@ fn resources(tag: &str, files: &[(&str, String)]) -> PathBuf {
 
 /// Run an instance through `loads` from its equilibrium at the first row;
 /// the 16 outputs after initialization and after every step.
-fn run<M: Model>(fmu: &mut M, loads: &[[f64; 7]]) -> Vec<[f64; 16]> {
-    let set = |fmu: &mut M, u: &[f64; 7]| {
-        for (vr, &x) in u.iter().enumerate() {
-            fmu.set_real(vr as u32, x).unwrap();
+fn run<M: Model>(fmu: &mut M, loads: &[[f64; N_IN]]) -> Vec<[f64; N_OUT]> {
+    let set = |fmu: &mut M, u: &[f64; N_IN]| {
+        for (vr, &x) in input_vrs().iter().zip(u) {
+            fmu.set_real(*vr, x).unwrap();
         }
     };
     let get =
-        |fmu: &M| -> [f64; 16] { std::array::from_fn(|i| fmu.get_real(7 + i as u32).unwrap()) };
+        |fmu: &M| -> [f64; N_OUT] { std::array::from_fn(|i| fmu.get_real(output_vr(i)).unwrap()) };
     set(fmu, &loads[0]);
     fmu.initialize().unwrap();
     let mut out = vec![get(fmu)];
@@ -63,7 +126,7 @@ fn run<M: Model>(fmu: &mut M, loads: &[[f64; 7]]) -> Vec<[f64; 16]> {
     out
 }
 
-fn mirrored(loads: &[[f64; 7]]) -> Vec<[f64; 7]> {
+fn mirrored(loads: &[[f64; N_IN]]) -> Vec<[f64; N_IN]> {
     loads
         .iter()
         .map(|u| Side::Right.to_left_inputs(u))
@@ -72,9 +135,13 @@ fn mirrored(loads: &[[f64; 7]]) -> Vec<[f64; 7]> {
 
 #[test]
 fn the_sign_tables_name_the_variables_of_both_fmus() {
-    for (i, (name, _)) in MIRROR_INPUTS.iter().enumerate() {
-        assert_eq!(PhysicsFmu::VARIABLES[i].name, *name);
-        assert_eq!(NarxFmu::VARIABLES[i].name, *name);
+    for (vr, (name, _)) in input_vrs().iter().zip(MIRROR_INPUTS) {
+        let of = |table: &[wishbone::fmi::model::Variable]| {
+            table.iter().find(|v| v.vr == *vr).unwrap().name
+        };
+        assert_eq!(of(PhysicsFmu::VARIABLES), name);
+        assert_eq!(of(NarxFmu::VARIABLES), name);
+        assert!(input_slot(*vr).is_some());
     }
     for (i, (name, _)) in MIRROR_OUTPUTS.iter().enumerate() {
         assert_eq!(PhysicsFmu::VARIABLES[7 + i].name, *name);
@@ -114,12 +181,13 @@ fn right_physics_on_mirrored_loads_is_the_left_mirrored_to_round_off() {
         let yl = run(&mut left, &loads);
         let yr = run(&mut right, &right_loads);
         let mut worst = (0.0_f64, "");
-        for (i, (name, _)) in MIRROR_OUTPUTS.iter().enumerate() {
+        for i in 0..N_OUT {
+            let name = output_name(i);
             let range = yl.iter().map(|y| y[i].abs()).fold(0.0, f64::max);
             let dev = yl
                 .iter()
                 .zip(&yr)
-                .map(|(l, r)| (Side::Right.from_left_output(i, l[i]) - r[i]).abs())
+                .map(|(l, r)| (mirror_output(i, l[i]) - r[i]).abs())
                 .fold(0.0, f64::max);
             assert!(
                 dev <= PHYSICS_TOLERANCE * range,
@@ -174,23 +242,22 @@ fn right_narx_on_mirrored_loads_is_the_left_mirrored_to_the_bit() {
     // Initialization and one step at the first row, then the whole run.
     let yl = run(&mut left, &loads[..1]);
     let yr = run(&mut right, &right_loads[..1]);
-    let bits = |y: &[f64; 16]| y.map(f64::to_bits);
-    let mirror = |y: &[f64; 16]| -> [f64; 16] {
-        std::array::from_fn(|i| Side::Right.from_left_output(i, y[i]))
-    };
+    let bits = |y: &[f64; N_OUT]| y.map(f64::to_bits);
+    let mirror =
+        |y: &[f64; N_OUT]| -> [f64; N_OUT] { std::array::from_fn(|i| mirror_output(i, y[i])) };
     for (r, l) in yr.iter().zip(&yl) {
         assert_eq!(bits(r), bits(&mirror(l)), "at initialization");
     }
     let mut outside = 0;
     for (k, (ul, ur)) in loads.iter().zip(&right_loads).enumerate() {
-        for vr in 0..7 {
-            left.set_real(vr, ul[vr as usize]).unwrap();
-            right.set_real(vr, ur[vr as usize]).unwrap();
+        for (j, vr) in input_vrs().iter().enumerate() {
+            left.set_real(*vr, ul[j]).unwrap();
+            right.set_real(*vr, ur[j]).unwrap();
         }
         left.step(1e-3).unwrap();
         right.step(1e-3).unwrap();
-        let l: [f64; 16] = std::array::from_fn(|i| left.get_real(7 + i as u32).unwrap());
-        let r: [f64; 16] = std::array::from_fn(|i| right.get_real(7 + i as u32).unwrap());
+        let l: [f64; N_OUT] = std::array::from_fn(|i| left.get_real(output_vr(i)).unwrap());
+        let r: [f64; N_OUT] = std::array::from_fn(|i| right.get_real(output_vr(i)).unwrap());
         assert_eq!(bits(&r), bits(&mirror(&l)), "step {k}: {r:?} vs {l:?}");
         let env = left.get_boolean(0).unwrap();
         assert_eq!(right.get_boolean(0).unwrap(), env, "in_envelope at {k}");

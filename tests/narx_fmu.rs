@@ -8,8 +8,9 @@ use std::path::{Path, PathBuf};
 
 use wishbone::fmi::model::{Model, ModelError, Warning};
 use wishbone::narx::fmu::NarxFmu;
-use wishbone::narx::pose::PoseMap;
+use wishbone::narx::pose::{Drive, PoseMap};
 use wishbone::narx::weights::load_model;
+use wishbone::physics::frame::ChassisMotion;
 use wishbone::physics::Suspension;
 
 const STATIC_F_WC_Z: f64 = 691.6;
@@ -163,7 +164,16 @@ fn outputs_equal_the_library_closed_loop_less_its_rest_and_a_wc_projected() {
         let q = want[1][k];
         map.step_rack(load(k)[6]);
         let a = &want[0][3 * k..3 * k + 3];
-        let projected = map.outputs(q, [a[0], a[1], a[2]], load(k)[6]).unwrap().a_wc;
+        let u = load(k);
+        let drive = Drive {
+            force: nalgebra::Vector3::new(u[0], u[1], u[2]),
+            moment: nalgebra::Vector3::new(u[3], u[4], u[5]),
+            chassis: ChassisMotion::at_rest(nalgebra::Vector3::new(0.0, 0.0, -9.81)),
+        };
+        let projected = map
+            .outputs(q, [a[0], a[1], a[2]], u[6], &drive)
+            .unwrap()
+            .a_wc;
         map.advance(q);
         for (&(file, o, n, zero_at_rest), want) in nets.iter().zip(&want) {
             let (got, want) = (&y[o..o + n], &want[n * k..n * k + n]);
@@ -355,7 +365,12 @@ fn positions_and_angles_are_the_q_lca_network_through_the_exact_kinematics() {
     }
     // s_rack stayed 0, so the rack is at 0 and the pose is the map's.
     let q = fmu.get_real(vr("q_lca")).unwrap();
-    let want = map.outputs(q, [0.0; 3], 0.0).unwrap();
+    let drive = Drive {
+        force: nalgebra::Vector3::new(0.0, 0.0, fmu.get_real(vr("F_wc_z")).unwrap()),
+        moment: nalgebra::Vector3::zeros(),
+        chassis: ChassisMotion::at_rest(nalgebra::Vector3::new(0.0, 0.0, -9.81)),
+    };
+    let want = map.outputs(q, [0.0; 3], 0.0, &drive).unwrap();
     for (i, name) in [
         "r_wc_x", "r_wc_y", "r_wc_z", "q_lca", "l_sd", "toe", "camber",
     ]

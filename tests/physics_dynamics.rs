@@ -7,8 +7,11 @@ use std::f64::consts::PI;
 use nalgebra::Vector3;
 use wishbone::interface::Side;
 use wishbone::physics::dynamics::{energy, evaluate, Inputs, LoadFrame, SpringDamper, State};
+use wishbone::physics::fmu::chassis_load_values;
+use wishbone::physics::frame::ChassisMotion;
 use wishbone::physics::integrator::{self, rk4, STEP};
 use wishbone::physics::outputs::Outputs;
+use wishbone::physics::reactions::chassis_loads;
 use wishbone::physics::{statics, Suspension};
 
 const F_STATIC: f64 = 691.6;
@@ -34,6 +37,20 @@ fn maneuver(t: f64) -> Inputs {
         moment: Vector3::new(40.0 * w(0.5), -120.0 * w(0.9), 25.0 * w(0.3)),
         frame: LoadFrame::Carrier,
         s_rack: 0.015 * w(0.4),
+        chassis: None,
+    }
+}
+
+/// [`maneuver`] on a car that brakes, corners, heaves, rolls and pitches.
+fn on_a_moving_car(t: f64) -> Inputs {
+    let w = |f: f64| (2.0 * PI * f * t).sin();
+    Inputs {
+        chassis: Some(ChassisMotion {
+            f: Vector3::new(-6.0 * w(0.7), 8.0 * w(0.3), 9.81 + 3.0 * w(1.9)),
+            w: Vector3::new(0.4 * w(1.1), -0.3 * w(0.8), 0.9 * w(0.3)),
+            dw: Vector3::new(4.0 * w(2.3), -3.0 * w(1.7), 2.0 * w(0.6)),
+        }),
+        ..maneuver(t)
     }
 }
 
@@ -274,6 +291,9 @@ fn step_load_with_damper_settles_without_overshoot() {
     }
 }
 
+/// T12 on a moving car: the chassis motion mirrored by the sign table
+/// (the angular velocity and acceleration are axial vectors) gives the
+/// mirrored outputs and loads on the chassis.
 #[test]
 fn mirrored_suspension_gives_mirrored_outputs() {
     let left = Suspension::default_front_left();
@@ -281,17 +301,21 @@ fn mirrored_suspension_gives_mirrored_outputs() {
     let sd = SpringDamper::of(&left);
     // The sign table both FMUs use (`interface::MIRROR_INPUTS`).
     let mirror = |u: &Inputs| {
+        let c = u.chassis_motion(&left);
+        let (f, w, dw) = (c.f, c.w, c.dw);
         let m = Side::Right.to_left_inputs(&[
-            u.force.x, u.force.y, u.force.z, u.moment.x, u.moment.y, u.moment.z, u.s_rack,
+            u.force.x, u.force.y, u.force.z, u.moment.x, u.moment.y, u.moment.z, u.s_rack, f.x,
+            f.y, f.z, w.x, w.y, w.z, dw.x, dw.y, dw.z,
         ]);
         Inputs {
             force: Vector3::new(m[0], m[1], m[2]),
             moment: Vector3::new(m[3], m[4], m[5]),
             frame: u.frame,
             s_rack: m[6],
+            chassis: Some(ChassisMotion::from_array(&m[7..].try_into().unwrap())),
         }
     };
-    let u0 = maneuver(0.0);
+    let u0 = on_a_moving_car(0.0);
     let start = |susp: &Suspension, u: &Inputs| State {
         phi: statics::equilibrium(susp, &sd, u.s_rack, u).unwrap(),
         s: u.s_rack,
@@ -299,10 +323,25 @@ fn mirrored_suspension_gives_mirrored_outputs() {
     };
     let (mut xl, mut xr) = (start(&left, &u0), start(&right, &mirror(&u0)));
     for k in 0..2000 {
-        let u = maneuver(k as f64 * STEP);
+        let u = on_a_moving_car(k as f64 * STEP);
         let um = mirror(&u);
-        let ol = Outputs::new(&left, &evaluate(&left, &sd, &xl, &u).unwrap()).values();
-        let or = Outputs::new(&right, &evaluate(&right, &sd, &xr, &um).unwrap()).values();
+        let (el, er) = (
+            evaluate(&left, &sd, &xl, &u).unwrap(),
+            evaluate(&right, &sd, &xr, &um).unwrap(),
+        );
+        let ol = Outputs::new(&left, &el).values();
+        let or = Outputs::new(&right, &er).values();
+        let cl = chassis_load_values(&chassis_loads(&left, &el.kinetic()));
+        let cr = chassis_load_values(&chassis_loads(&right, &er.kinetic()));
+        for i in 0..24 {
+            let scale = 1.0 + cl[i].abs();
+            assert!(
+                (Side::Right.from_left_chassis_load(i, cl[i]) - cr[i]).abs() < 1e-8 * scale,
+                "chassis load {i} at {k} ms: {} vs {}",
+                cl[i],
+                cr[i]
+            );
+        }
         for i in 0..16 {
             let scale = 1.0 + ol[i].abs();
             assert!(

@@ -8,6 +8,7 @@ use std::collections::HashSet;
 use std::path::Path;
 
 use wishbone::fmi::model::{Causality, Kind, Model, ModelError, Variable};
+use wishbone::interface::{CHASSIS_OUTPUT_NAMES, INPUT_NAMES};
 use wishbone::physics::fmu::PhysicsFmu;
 use wishbone::physics::integrator::{rk4, STEP};
 use wishbone::physics::outputs::OUTPUT_NAMES;
@@ -65,16 +66,18 @@ fn variable_table_is_consistent_and_follows_architecture() {
         .filter(|v| v.causality == Causality::Input)
         .map(|v| v.name)
         .collect();
-    assert_eq!(
-        inputs,
-        ["F_wc_x", "F_wc_y", "F_wc_z", "M_wc_x", "M_wc_y", "M_wc_z", "s_rack"]
-    );
+    assert_eq!(inputs, INPUT_NAMES);
     let outputs: Vec<&str> = vars
         .iter()
         .filter(|v| v.causality == Causality::Output)
         .map(|v| v.name)
         .collect();
-    assert_eq!(outputs, OUTPUT_NAMES);
+    let want: Vec<&str> = OUTPUT_NAMES
+        .iter()
+        .chain(&CHASSIS_OUTPUT_NAMES)
+        .copied()
+        .collect();
+    assert_eq!(outputs, want);
     for v in vars {
         if let Some(u) = v.unit {
             assert!(

@@ -110,6 +110,7 @@ fn chassis_reactions_balance_loads_and_weights_at_equilibrium() {
             moment,
             frame: LoadFrame::Carrier,
             s_rack: s,
+            chassis: None,
         };
         let phi = statics::equilibrium(&susp, &sd, s, &u).unwrap();
         let x = State {

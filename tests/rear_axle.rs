@@ -51,6 +51,7 @@ fn maneuver(t: f64) -> Inputs {
         moment: Vector3::new(40.0 * w(0.5), -120.0 * w(0.9), 25.0 * w(0.3)),
         frame: LoadFrame::Carrier,
         s_rack: 0.015 * w(0.4),
+        chassis: None,
     }
 }
 

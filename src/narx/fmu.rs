@@ -46,15 +46,22 @@
 use std::path::Path;
 use std::sync::Arc;
 
+use nalgebra::Vector3;
+
 use super::closed_loop::ClosedLoop;
 use super::novelty::InputCells;
-use super::pose::PoseMap;
+use super::pose::{Drive, PoseMap};
 use super::weights::load_model;
 use crate::fmi::model::{
     concat, Causality, Initial, Kind, Model, ModelError, Resource, Unit, VarType, Variability,
     Variable, Warning,
 };
-use crate::interface::{Side, HUB_INPUTS, HUB_INPUT_NAMES, HUB_INPUT_STARTS, SHARED_UNITS};
+use crate::interface::{
+    chassis_outputs, input_slot, Side, CHASSIS_INPUTS, CHASSIS_OUTPUT_NAMES, HUB_INPUTS,
+    HUB_INPUT_NAMES, INPUT_NAMES, SHARED_UNITS, VR_CHASSIS_OUTPUT0,
+};
+use crate::physics::fmu::{chassis_load_values, input_starts};
+use crate::physics::frame::ChassisMotion;
 use crate::physics::Suspension;
 
 /// The networks, in the order of [`NarxFmu::nets`].
@@ -95,7 +102,13 @@ const SUSPENSION_FILE: &str = "suspension.json";
 /// The input-grid cells the training data visited (`narx::novelty`).
 const ENVELOPE_FILE: &str = "envelope.json";
 
-const N_INPUTS: usize = HUB_INPUTS.len();
+/// Every FMU input: the hub loads and rack command, then the chassis motion.
+const N_INPUTS: usize = INPUT_NAMES.len();
+/// The hub inputs the networks and the envelope grid are trained on.
+const N_HUB: usize = HUB_INPUTS.len();
+const SLOT_F_WC_Z: usize = 2;
+const SLOT_S_RACK: usize = 6;
+const N_CHASSIS_OUTPUTS: usize = CHASSIS_OUTPUT_NAMES.len();
 const VR_A_WC: u32 = 7;
 const VR_F_LCAS: u32 = 10;
 const VR_V_WC: u32 = 13;
@@ -107,8 +120,9 @@ const N_OUTPUTS: usize = 16;
 const VR_IN_ENVELOPE: u32 = 0;
 
 /// The discrete outputs depend on the inputs at the sample instant: the
-/// networks have a delay-0 input tap.
-const INPUTS: &[&str] = &HUB_INPUT_NAMES;
+/// networks have a delay-0 input tap, and the chassis motion reaches them
+/// as a hub load.
+const INPUTS: &[&str] = &INPUT_NAMES;
 
 const fn discrete(
     name: &'static str,
@@ -119,7 +133,15 @@ const fn discrete(
     Variable::output(name, vr, unit, Variability::Discrete, description, INPUTS)
 }
 
-const VARIABLES: [Variable; 24] = concat(
+/// The chassis-fixed table (value references 0..=22 and Boolean 0), then
+/// the chassis motion and the loads on the chassis (34..=66, as in
+/// WishbonePhysics).
+const VARIABLES: [Variable; 57] = concat(
+    concat::<Variable, 24, 9, 33>(SUSPENSION_VARIABLES, CHASSIS_INPUTS),
+    chassis_outputs(Variability::Discrete, INPUTS),
+);
+
+const SUSPENSION_VARIABLES: [Variable; 24] = concat(
     HUB_INPUTS,
     [
         discrete("a_wc_x", VR_A_WC, "m/s2", "Acceleration of the wheel centre, chassis frame x (a_wc network projected onto the mechanism's motion)"),
@@ -154,6 +176,11 @@ const VARIABLES: [Variable; 24] = concat(
     ],
 );
 
+/// The chassis motion among the FMU inputs (`INPUT_NAMES` order).
+fn chassis_motion(u: &[f64; N_INPUTS]) -> ChassisMotion {
+    ChassisMotion::from_array(u[N_HUB..].try_into().expect("nine chassis inputs"))
+}
+
 /// One network in closed loop with the FMU inputs it reads.
 #[derive(Debug, Clone)]
 struct Net {
@@ -186,7 +213,7 @@ impl Net {
         }
         let mut input_index = [0; N_INPUTS];
         for (slot, name) in input_index.iter_mut().zip(&model.input_names) {
-            *slot = HUB_INPUT_NAMES
+            *slot = INPUT_NAMES
                 .iter()
                 .position(|n| n == name)
                 .ok_or_else(|| fault(format!("input `{name}` is not an FMU input")))?;
@@ -239,12 +266,19 @@ pub struct NarxFmu {
     side: Side,
     /// False: `s_rack` is ignored (a toe link fixed to the chassis).
     steered: bool,
-    /// F_wc [N], M_wc [N m] in frame C, s_rack [m], as set (this side's).
+    /// F_wc [N], M_wc [N m] in frame C, s_rack [m], f_ch [m/s2], w_ch
+    /// [rad/s], dw_ch [rad/s2], as set (this side's; `INPUT_NAMES`).
     inputs: [f64; N_INPUTS],
+    /// What an instance starts with: the design load, the chassis at rest
+    /// under the suspension file's gravity.
+    starts: [f64; N_INPUTS],
     /// a_wc [m/s2], F_lcas [N], v_wc [m/s], r_wc [m], q_lca [rad], l_sd
     /// [m], toe and camber [rad], in value-reference order, of the left
     /// corner (`get_real` mirrors them for a right one).
     outputs: [f64; N_OUTPUTS],
+    /// The loads on the chassis (`CHASSIS_OUTPUT_NAMES`), the left
+    /// corner's.
+    chassis: [f64; N_CHASSIS_OUTPUTS],
     in_envelope: bool,
     /// An excursion began at the last step and is not yet logged.
     pending_warning: Option<Warning>,
@@ -278,14 +312,17 @@ impl NarxFmu {
         let cells = InputCells::load(&resources.join(ENVELOPE_FILE))
             .map(Arc::new)
             .map_err(ModelError::Resource)?;
+        let starts = input_starts(&susp);
         Ok(NarxFmu {
             nets,
             side,
             steered: susp.steered,
             pose: PoseMap::new(susp),
             cells,
-            inputs: HUB_INPUT_STARTS,
+            inputs: starts,
+            starts,
             outputs: [0.0; N_OUTPUTS],
+            chassis: [0.0; N_CHASSIS_OUTPUTS],
             in_envelope: true,
             pending_warning: None,
         })
@@ -296,23 +333,37 @@ impl NarxFmu {
     fn left_inputs(&self) -> [f64; N_INPUTS] {
         let mut u = self.side.to_left_inputs(&self.inputs);
         if !self.steered {
-            u[N_INPUTS - 1] = 0.0;
+            u[SLOT_S_RACK] = 0.0;
         }
         u
+    }
+
+    /// The left corner's inputs as the networks see them: the chassis
+    /// motion's generalized force added to `F_wc_z` (`PoseMap::chassis_load`).
+    fn network_inputs(&self, u: &[f64; N_INPUTS]) -> [f64; N_INPUTS] {
+        let mut seen = *u;
+        seen[SLOT_F_WC_Z] += self.pose.chassis_load(&chassis_motion(u));
+        seen
     }
 
     /// F_lcas, v_wc, r_wc, l_sd, toe and camber from the q_lca network's
     /// output, its rate and the rack state, and a_wc from the a_wc
     /// network's output projected onto the mechanism's accelerations; the
     /// angle then joins the history for the next sample's rate.
-    fn update_pose(&mut self, s_rack: f64) -> Result<(), ModelError> {
+    fn update_pose(&mut self, u: &[f64; N_INPUTS]) -> Result<(), ModelError> {
         let slot = |vr: u32| (vr - VR_A_WC) as usize;
         let q = self.outputs[slot(VR_Q_LCA)];
         let a_net = [self.outputs[0], self.outputs[1], self.outputs[2]];
+        let drive = Drive {
+            force: Vector3::new(u[0], u[1], u[2]),
+            moment: Vector3::new(u[3], u[4], u[5]),
+            chassis: chassis_motion(u),
+        };
         let y = self
             .pose
-            .outputs(q, a_net, s_rack)
+            .outputs(q, a_net, u[SLOT_S_RACK], &drive)
             .map_err(|e| ModelError::Step(format!("pose from q_lca = {q} rad: {}", e.0)))?;
+        self.chassis = chassis_load_values(&y.chassis);
         self.outputs[slot(VR_A_WC)..slot(VR_A_WC) + 3].copy_from_slice(&y.a_wc);
         self.outputs[slot(VR_F_LCAS)..slot(VR_F_LCAS) + 3].copy_from_slice(&y.f_lcas);
         self.outputs[slot(VR_V_WC)..slot(VR_V_WC) + 3].copy_from_slice(&y.v_wc);
@@ -322,19 +373,21 @@ impl NarxFmu {
         Ok(())
     }
 
-    /// `in_envelope`: every input `u` (the left corner's) within its
-    /// training range and the combination in a grid cell the training data
-    /// visited; one advisory per excursion, with the values as set.
+    /// `in_envelope`: every input `u` the networks see (the left corner's,
+    /// with the chassis motion's load) within its training range and the
+    /// combination in a grid cell the training data visited; one advisory
+    /// per excursion, with the values the networks see.
     fn update_envelope(&mut self, u: &[f64; N_INPUTS]) {
         let excursion = self.nets.iter().find_map(|n| n.excursion(u));
+        let hub: [f64; N_HUB] = u[..N_HUB].try_into().expect("hub inputs");
         let warning = match excursion {
             Some(i) => Some(Warning::OutsideEnvelope {
-                name: HUB_INPUT_NAMES[i],
-                value: self.inputs[i],
+                name: INPUT_NAMES[i],
+                value: u[i],
             }),
-            None if !self.cells.contains(u) => Some(Warning::NovelCombination {
+            None if !self.cells.contains(&hub) => Some(Warning::NovelCombination {
                 names: &HUB_INPUT_NAMES,
-                values: self.inputs,
+                values: hub,
             }),
             None => None,
         };
@@ -378,41 +431,42 @@ impl Model for NarxFmu {
             source: "weights/envelope.json",
         },
     ];
-    /// 3: the a_wc and q_lca networks, each with its tracked fixed point,
-    /// the rack and the last two LCA angles.
-    const STATE_VERSION: u32 = 3;
+    /// 4: the chassis-motion inputs and the loads on the chassis; the a_wc
+    /// and q_lca networks, each with its tracked fixed point, the rack and
+    /// the last two LCA angles.
+    const STATE_VERSION: u32 = 4;
 
     fn instantiate(resources: &Path) -> Result<Self, ModelError> {
         NarxFmu::load(resources)
     }
 
     fn reset(&mut self) {
-        self.inputs = HUB_INPUT_STARTS;
+        self.inputs = self.starts;
         self.outputs = [0.0; N_OUTPUTS];
+        self.chassis = [0.0; N_CHASSIS_OUTPUTS];
         self.in_envelope = true;
         self.pending_warning = None;
     }
 
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), ModelError> {
-        match self.inputs.get_mut(vr as usize) {
-            Some(slot) => {
-                *slot = value;
-                Ok(())
-            }
-            None => Err(ModelError::UnknownVr(vr)),
-        }
+        let slot = input_slot(vr).ok_or(ModelError::UnknownVr(vr))?;
+        self.inputs[slot] = value;
+        Ok(())
     }
 
     fn get_real(&self, vr: u32) -> Result<f64, ModelError> {
-        let i = vr as usize;
-        if i < N_INPUTS {
-            Ok(self.inputs[i])
-        } else {
-            self.outputs
-                .get(i - N_INPUTS)
-                .map(|&y| self.side.from_left_output(i - N_INPUTS, y))
-                .ok_or(ModelError::UnknownVr(vr))
+        if let Some(slot) = input_slot(vr) {
+            return Ok(self.inputs[slot]);
         }
+        let output = (vr as usize).wrapping_sub(VR_A_WC as usize);
+        if let Some(&y) = self.outputs.get(output) {
+            return Ok(self.side.from_left_output(output, y));
+        }
+        let load = (vr as usize).wrapping_sub(VR_CHASSIS_OUTPUT0 as usize);
+        self.chassis
+            .get(load)
+            .map(|&y| self.side.from_left_chassis_load(load, y))
+            .ok_or(ModelError::UnknownVr(vr))
     }
 
     fn get_boolean(&self, vr: u32) -> Result<bool, ModelError> {
@@ -424,29 +478,36 @@ impl Model for NarxFmu {
 
     fn initialize(&mut self) -> Result<(), ModelError> {
         let inputs = self.left_inputs();
-        for net in &mut self.nets {
-            net.gather(&inputs);
-            net.closed_loop
-                .reset_at_equilibrium(&net.u[..net.n_inputs])
-                .map_err(|e| ModelError::Step(format!("initialization: {e}")))?;
-            let out = &mut self.outputs[net.offset..net.offset + net.n_outputs];
-            if net.zero_at_rest {
-                out.fill(0.0);
-            } else {
-                net.closed_loop.last_output(out);
+        // The networks' equilibrium for the hub inputs, then again with
+        // the chassis motion's load at that pose (an exact zero at rest).
+        let mut seen = inputs;
+        for _ in 0..2 {
+            for net in &mut self.nets {
+                net.gather(&seen);
+                net.closed_loop
+                    .reset_at_equilibrium(&net.u[..net.n_inputs])
+                    .map_err(|e| ModelError::Step(format!("initialization: {e}")))?;
+                let out = &mut self.outputs[net.offset..net.offset + net.n_outputs];
+                if net.zero_at_rest {
+                    out.fill(0.0);
+                } else {
+                    net.closed_loop.last_output(out);
+                }
             }
+            self.pose.reset(
+                self.outputs[(VR_Q_LCA - VR_A_WC) as usize],
+                inputs[SLOT_S_RACK],
+            );
+            seen = self.network_inputs(&inputs);
         }
-        self.pose.reset(
-            self.outputs[(VR_Q_LCA - VR_A_WC) as usize],
-            inputs[N_INPUTS - 1],
-        );
-        self.update_pose(inputs[N_INPUTS - 1])?;
-        self.update_envelope(&inputs);
+        self.update_pose(&inputs)?;
+        self.update_envelope(&seen);
         Ok(())
     }
 
     fn step(&mut self, _dt: f64) -> Result<(), ModelError> {
-        let inputs = self.left_inputs();
+        let raw = self.left_inputs();
+        let inputs = self.network_inputs(&raw);
         for net in &mut self.nets {
             net.gather(&inputs);
             let u = &net.u[..net.n_inputs];
@@ -464,11 +525,11 @@ impl Model for NarxFmu {
         if let Some(i) = self.outputs.iter().position(|v| !v.is_finite()) {
             return Err(ModelError::Step(format!(
                 "network output {} is not finite",
-                VARIABLES[N_INPUTS + i].name
+                VARIABLES[N_HUB + i].name
             )));
         }
-        self.pose.step_rack(inputs[N_INPUTS - 1]);
-        self.update_pose(inputs[N_INPUTS - 1])?;
+        self.pose.step_rack(raw[SLOT_S_RACK]);
+        self.update_pose(&raw)?;
         self.update_envelope(&inputs);
         Ok(())
     }
@@ -481,6 +542,7 @@ impl Model for NarxFmu {
         let mut put = |x: f64| out.extend_from_slice(&x.to_le_bytes());
         self.inputs.iter().for_each(|&x| put(x));
         self.outputs.iter().for_each(|&x| put(x));
+        self.chassis.iter().for_each(|&x| put(x));
         put(if self.in_envelope { 1.0 } else { 0.0 });
         self.pose.state().iter().for_each(|&x| put(x));
         for net in &self.nets {
@@ -511,6 +573,8 @@ impl Model for NarxFmu {
         };
         let inputs: [f64; N_INPUTS] = take(N_INPUTS)?.try_into().expect("length checked");
         let outputs: [f64; N_OUTPUTS] = take(N_OUTPUTS)?.try_into().expect("length checked");
+        let chassis: [f64; N_CHASSIS_OUTPUTS] =
+            take(N_CHASSIS_OUTPUTS)?.try_into().expect("length checked");
         let in_envelope = take(1)?[0] != 0.0;
         let pose: [f64; 4] = take(4)?.try_into().expect("length checked");
         let mut next = self.nets.clone();
@@ -534,6 +598,7 @@ impl Model for NarxFmu {
         if inputs
             .iter()
             .chain(&outputs)
+            .chain(&chassis)
             .chain(&pose)
             .any(|v| !v.is_finite())
         {
@@ -542,6 +607,7 @@ impl Model for NarxFmu {
         self.pose.set_state(pose);
         self.inputs = inputs;
         self.outputs = outputs;
+        self.chassis = chassis;
         self.in_envelope = in_envelope;
         self.nets = next;
         self.pending_warning = None;

@@ -29,6 +29,20 @@
 //! the small difference of the large spring and hub forces, and an angle
 //! error of 1e-5 rad is 0.03 m/s2.
 //!
+//! The loads on the chassis (the wrench and every chassis-side joint's
+//! reaction) need no network either: the bodies' Newton–Euler balance
+//! (`physics::reactions`) at the network's angle, rate and acceleration,
+//! the exact rack state, the hub loads and the chassis motion.
+//!
+//! The chassis motion reaches the networks as a load they know: its
+//! generalized force on the bodies beyond a resting chassis' (Kane's
+//! transport, Euler, centripetal and Coriolis terms and the change in
+//! specific force), at the last sample's state, is added to the hub's
+//! vertical force in frame C as the vertical force with the same
+//! generalized force. A heave acceleration is then exactly a heavier wheel
+//! load, as it is for the mechanism's one degree of freedom; a chassis at
+//! rest adds an exact zero.
+//!
 //! The rack travel itself needs no network: the rack actuator is a linear
 //! 30 Hz lag of `s_rack`, independent of the suspension, so it is
 //! integrated here exactly as WishbonePhysics integrates it (the same RK4
@@ -38,8 +52,12 @@ use std::sync::Arc;
 
 use nalgebra::Vector3;
 
-use crate::physics::dynamics::{rack_acceleration, strut_force, SpringDamper};
+use crate::physics::dynamics::{
+    chassis_generalized_force, rack_acceleration, strut_force, SpringDamper,
+};
+use crate::physics::frame::ChassisMotion;
 use crate::physics::integrator::{rk4, STEP};
+use crate::physics::reactions::{chassis_loads, ChassisLoads, Kinetic};
 use crate::physics::Suspension;
 
 /// The outputs of the generalized coordinate, chassis frame.
@@ -54,6 +72,18 @@ pub struct PoseOutputs {
     /// In value-reference order: r_wc (x, y, z) [m], q_lca [rad], l_sd [m],
     /// toe and camber [rad].
     pub pose: [f64; 7],
+    /// The corner's loads on the chassis.
+    pub chassis: ChassisLoads,
+}
+
+/// What drives the corner at a sample: the hub loads in frame C and the
+/// chassis motion (the left corner's).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Drive {
+    /// [N] F_wc, [N m] M_wc, frame C.
+    pub force: Vector3<f64>,
+    pub moment: Vector3<f64>,
+    pub chassis: ChassisMotion,
 }
 
 /// The rack actuator's state and the kinematics that map `q_lca` to the
@@ -135,7 +165,13 @@ impl PoseMap {
     /// backward difference over `q` and the last two samples (first order
     /// would lag half a sample: 0.0029 instead of 0.0006 F_lcas nMAE on the
     /// road profile).
-    pub fn outputs(&self, q: f64, a_net: [f64; 3], s_rack: f64) -> Result<PoseOutputs, PoseError> {
+    pub fn outputs(
+        &self,
+        q: f64,
+        a_net: [f64; 3],
+        s_rack: f64,
+        drive: &Drive,
+    ) -> Result<PoseOutputs, PoseError> {
         let q = q.clamp(self.q_range.0, self.q_range.1);
         let [q1, q2] = self.q_past;
         let q_dot = (3.0 * q - 4.0 * q1 + q2) / (2.0 * STEP);
@@ -144,10 +180,24 @@ impl PoseMap {
         let vel = g.velocities(&pose, q_dot, self.s_dot);
         let strut = strut_force(&self.susp, &self.sd, &pose, &vel);
         let s_ddot = rack_acceleration(&self.susp, self.s, self.s_dot, s_rack);
-        let a_rest = g.accelerations(&pose, &vel, 0.0, s_ddot).wheel_centre;
-        let j = g.velocities(&pose, 1.0, 0.0).wheel_centre;
+        let rest = g.accelerations(&pose, &vel, 0.0, s_ddot);
+        let partial = g.velocities(&pose, 1.0, 0.0);
+        let (a_rest, j) = (rest.wheel_centre, partial.wheel_centre);
         let q_ddot = j.dot(&(Vector3::from(a_net) - a_rest)) / j.norm_squared();
         let a = a_rest + j * q_ddot;
+        let acc = rest.plus_scaled(&partial, q_ddot);
+        let chassis = chassis_loads(
+            &self.susp,
+            &Kinetic {
+                pose: &pose,
+                vel: &vel,
+                acc: &acc,
+                strut_on_lca: strut.on_lca,
+                hub_force: pose.rot_carrier * drive.force,
+                hub_moment: pose.rot_carrier * drive.moment,
+                chassis: drive.chassis,
+            },
+        );
         let (r, v, f) = (pose.wheel_centre, vel.wheel_centre, strut.on_lca);
         Ok(PoseOutputs {
             a_wc: [a.x, a.y, a.z],
@@ -162,7 +212,25 @@ impl PoseMap {
                 g.toe(&pose),
                 g.camber(&pose),
             ],
+            chassis,
         })
+    }
+
+    /// [N] The vertical hub force in frame C with the generalized force the
+    /// chassis motion `cm` adds at the last sample's state (angle `q_k-1`,
+    /// its backward-difference rate, the rack's state): what the networks,
+    /// trained on a chassis at rest, are given on top of `F_wc_z`. An
+    /// exact zero on a chassis at rest.
+    pub fn chassis_load(&self, cm: &ChassisMotion) -> f64 {
+        let [q1, q2] = self.q_past;
+        let g = &self.susp.geometry;
+        let Ok(pose) = g.pose(q1, self.s) else {
+            return 0.0;
+        };
+        let vel = g.velocities(&pose, (q1 - q2) / STEP, self.s_dot);
+        let q = chassis_generalized_force(&self.susp, cm, &pose, &vel);
+        let j = g.velocities(&pose, 1.0, 0.0).wheel_centre;
+        q / (pose.rot_carrier * Vector3::z()).dot(&j)
     }
 }
 
@@ -198,7 +266,12 @@ mod tests {
                 physics.get_real(vr("a_wc_y")).unwrap(),
                 physics.get_real(vr("a_wc_z")).unwrap(),
             ];
-            let y = map.outputs(q, a, s_rack).unwrap();
+            let drive = Drive {
+                force: Vector3::new(0.0, 0.0, physics.get_real(2).unwrap()),
+                moment: Vector3::zeros(),
+                chassis: ChassisMotion::at_rest(map.susp.gravity),
+            };
+            let y = map.outputs(q, a, s_rack, &drive).unwrap();
             for (i, name) in [
                 "r_wc_x", "r_wc_y", "r_wc_z", "q_lca", "l_sd", "toe", "camber",
             ]
@@ -224,6 +297,7 @@ mod tests {
                     q,
                     [a[0] + across.x, a[1] + across.y, a[2] + across.z],
                     s_rack,
+                    &drive,
                 )
                 .unwrap();
             for i in 0..3 {
@@ -268,7 +342,12 @@ mod tests {
     fn an_angle_beyond_the_mechanism_is_held_at_its_edge() {
         let map = PoseMap::new(Suspension::default_front_left());
         assert!(map.in_range(0.0) && !map.in_range(5.0));
-        let edge = map.outputs(map.q_range.1, [0.0; 3], 0.0).unwrap();
-        assert_eq!(map.outputs(5.0, [0.0; 3], 0.0).unwrap(), edge);
+        let drive = Drive {
+            force: Vector3::new(0.0, 0.0, 700.0),
+            moment: Vector3::zeros(),
+            chassis: ChassisMotion::at_rest(map.susp.gravity),
+        };
+        let edge = map.outputs(map.q_range.1, [0.0; 3], 0.0, &drive).unwrap();
+        assert_eq!(map.outputs(5.0, [0.0; 3], 0.0, &drive).unwrap(), edge);
     }
 }

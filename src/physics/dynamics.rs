@@ -15,6 +15,13 @@
 //! body, the hub loads (given in frame C, rotated with the carrier) at the
 //! wheel centre, and the spring, damper and stops acting along the strut.
 //!
+//! On a moving car (`Inputs::chassis`) every body feels the chassis
+//! frame's motion (`physics::frame`): `Q_phi` takes the bodies' weights
+//! from the specific force `f_ch` instead of `gravity`, and the transport,
+//! Euler, centripetal and Coriolis terms join the inertia side. They are
+//! summed apart from the relative motion's and are exact zeros on a
+//! chassis at rest, so a resting chassis gives the chassis-fixed bits.
+//!
 //! The rack travel `s` follows the command `s_rack` through a critically
 //! damped 30 Hz lag (states `s`, `s_dot`), so `s`, `s_dot`, `s_ddot` enter
 //! the LCA equation as known inputs, inertial coupling included.
@@ -22,6 +29,7 @@
 use nalgebra::{Matrix3, Vector3};
 
 use super::error::PhysicsError;
+use super::frame::ChassisMotion;
 use super::kinematics::{Motion, Pose};
 use super::params::Suspension;
 
@@ -75,6 +83,17 @@ pub struct Inputs {
     pub frame: LoadFrame,
     /// [m] commanded rack travel.
     pub s_rack: f64,
+    /// The chassis frame's motion; `None`: fixed, gravity from the
+    /// suspension file.
+    pub chassis: Option<ChassisMotion>,
+}
+
+impl Inputs {
+    /// The chassis motion these inputs give `susp`'s bodies.
+    pub fn chassis_motion(&self, susp: &Suspension) -> ChassisMotion {
+        self.chassis
+            .unwrap_or_else(|| ChassisMotion::at_rest(susp.gravity))
+    }
 }
 
 /// The FMU-tunable strut parameters (start values from the JSON file).
@@ -141,6 +160,8 @@ pub struct Evaluation {
     pub hub_moment: V3,
     /// [N] force the steering actuator puts on the rack along +y.
     pub rack_force: f64,
+    /// The chassis motion the bodies felt.
+    pub chassis: ChassisMotion,
 }
 
 impl Evaluation {
@@ -229,15 +250,68 @@ impl Inertias {
             + it * p.w_tie_rod.dot(&acc.w_tie_rod)
             + susp.rack_mass * p.tr_in.dot(&acc.tr_in)
     }
+
+    /// What the chassis motion adds to [`Inertias::project`] (its
+    /// specific force aside, which [`gravity_force`] takes): the transport
+    /// terms of every body's CoM and the Euler and gyroscopic terms of its
+    /// rotation. An exact zero on a chassis at rest.
+    fn project_transport(
+        &self,
+        susp: &Suspension,
+        cm: &ChassisMotion,
+        p: &Motion,
+        pose: &Pose,
+        vel: &Motion,
+    ) -> f64 {
+        let body = |m: f64, i: &M3, p_v: &V3, p_w: &V3, r: &V3, v: &V3, w: &V3| {
+            m * p_v.dot(&cm.transport(r, v)) + p_w.dot(&cm.euler_moment(i, w))
+        };
+        let rod = pose.tr_out - pose.tr_in;
+        let rod_rate = vel.tr_out - vel.tr_in;
+        body(
+            susp.carrier.mass,
+            &self.carrier,
+            &p.com_carrier,
+            &p.w_carrier,
+            &pose.com_carrier,
+            &vel.com_carrier,
+            &vel.w_carrier,
+        ) + body(
+            susp.uca.mass,
+            &self.uca,
+            &p.com_uca,
+            &p.w_uca,
+            &pose.com_uca,
+            &vel.com_uca,
+            &vel.w_uca,
+        ) + body(
+            susp.lca.mass,
+            &self.lca,
+            &p.com_lca,
+            &p.w_lca,
+            &pose.com_lca,
+            &vel.com_lca,
+            &vel.w_lca,
+        ) + susp.tie_rod.mass
+            * p.com_tie_rod
+                .dot(&cm.transport(&pose.com_tie_rod, &vel.com_tie_rod))
+            + susp.tie_rod_transverse_inertia
+                * p.w_tie_rod.dot(&cm.rod_moment_rate(&rod, &rod_rate))
+            + susp.rack_mass * p.tr_in.dot(&cm.transport(&pose.tr_in, &vel.tr_in))
+    }
 }
 
-/// Generalized force of gravity along partial velocities `p`.
-fn gravity_force(susp: &Suspension, p: &Motion) -> f64 {
-    susp.gravity.dot(
+/// Generalized force of the bodies' weights along partial velocities `p`
+/// in the chassis motion `cm`: gravity as the bodies feel it is `-f_ch`.
+/// (The rack's partial velocity for `phi` is zero; for `s` it moves along
+/// its axis, which a lateral `f_ch` loads.)
+fn gravity_force(susp: &Suspension, cm: &ChassisMotion, p: &Motion) -> f64 {
+    (-cm.f).dot(
         &(p.com_carrier * susp.carrier.mass
             + p.com_uca * susp.uca.mass
             + p.com_lca * susp.lca.mass
-            + p.com_tie_rod * susp.tie_rod.mass),
+            + p.com_tie_rod * susp.tie_rod.mass
+            + p.tr_in * susp.rack_mass),
     )
 }
 
@@ -275,6 +349,24 @@ fn hub_loads(pose: &Pose, u: &Inputs) -> (V3, V3) {
     }
 }
 
+/// [N m] The generalized force along `phi` that the chassis motion `cm`
+/// puts on the bodies at `pose` moving with `vel`, beyond what a chassis
+/// at rest under the file's gravity does: the part of Kane's equation a
+/// chassis-fixed model lacks. Exactly zero on a chassis at rest.
+pub fn chassis_generalized_force(
+    susp: &Suspension,
+    cm: &ChassisMotion,
+    pose: &Pose,
+    vel: &Motion,
+) -> f64 {
+    let p = susp.geometry.velocities(pose, 1.0, 0.0);
+    let inertias = Inertias::new(susp, pose);
+    let rest = ChassisMotion::at_rest(susp.gravity);
+    gravity_force(susp, cm, &p)
+        - gravity_force(susp, &rest, &p)
+        - inertias.project_transport(susp, cm, &p, pose, vel)
+}
+
 /// The state derivative `(phi_dot, phi_ddot, s_dot, s_ddot)`: the integrator's
 /// right-hand side, with no more work than it needs.
 pub fn state_derivative(
@@ -299,10 +391,13 @@ pub fn evaluate(
     let acc = c.rest.plus_scaled(&c.partial, c.phi_ddot);
     // Kane's equation along s gives the actuator force that drives the rack.
     let p_s = g.velocities(&c.pose, 0.0, 1.0);
-    let q_s = gravity_force(susp, &p_s)
+    let q_s = gravity_force(susp, &c.chassis, &p_s)
         + c.hub_force.dot(&p_s.wheel_centre)
         + c.hub_moment.dot(&p_s.w_carrier);
-    let rack_force = c.inertias.project(susp, &p_s, &c.vel, &acc) - q_s;
+    let rack_force = c.inertias.project(susp, &p_s, &c.vel, &acc)
+        + c.inertias
+            .project_transport(susp, &c.chassis, &p_s, &c.pose, &c.vel)
+        - q_s;
     Ok(Evaluation {
         pose: c.pose,
         vel: c.vel,
@@ -314,6 +409,7 @@ pub fn evaluate(
         hub_force: c.hub_force,
         hub_moment: c.hub_moment,
         rack_force,
+        chassis: c.chassis,
     })
 }
 
@@ -329,6 +425,7 @@ struct Core {
     strut: StrutForce,
     hub_force: V3,
     hub_moment: V3,
+    chassis: ChassisMotion,
     mass: f64,
     phi_ddot: f64,
     s_ddot: f64,
@@ -351,13 +448,15 @@ impl Core {
         let still = Motion::default();
         let mass = inertias.project(susp, &p, &still, &p);
         let bias = inertias.project(susp, &p, &vel, &rest);
+        let chassis = u.chassis_motion(susp);
+        let transport = inertias.project_transport(susp, &chassis, &p, &pose, &vel);
         let strut = strut_force(susp, sd, &pose, &vel);
         let (hub_force, hub_moment) = hub_loads(&pose, u);
-        let q = gravity_force(susp, &p)
+        let q = gravity_force(susp, &chassis, &p)
             + hub_force.dot(&p.wheel_centre)
             + hub_moment.dot(&p.w_carrier)
             + strut.on_lca.dot(&p.strut_lca);
-        let phi_ddot = (q - bias) / mass;
+        let phi_ddot = (q - bias - transport) / mass;
         if !phi_ddot.is_finite() {
             return Err(PhysicsError::LoopClosure {
                 phi: x.phi,
@@ -374,6 +473,7 @@ impl Core {
             strut,
             hub_force,
             hub_moment,
+            chassis,
             mass,
             phi_ddot,
             s_ddot,
@@ -437,6 +537,7 @@ mod tests {
             moment: V3::new(40.0, -20.0, 15.0),
             frame: LoadFrame::Carrier,
             s_rack: 0.01,
+            chassis: None,
         };
         let ev = evaluate(&susp, &sd, &x, &u).unwrap();
         let h = 1e-6;

@@ -24,21 +24,26 @@ use std::sync::Arc;
 use nalgebra::Vector3;
 
 use super::dynamics::{evaluate, state_derivative, Inputs, LoadFrame, SpringDamper, State};
+use super::frame::ChassisMotion;
 use super::integrator;
 use super::outputs::Outputs;
 use super::params::Suspension;
+use super::reactions::{chassis_loads, ChassisLoads};
 use super::statics;
 use crate::fmi::model::{
     concat, Causality, Initial, Kind, Model, ModelError, Resource, Unit, VarType, Variability,
     Variable,
 };
-use crate::interface::{HUB_INPUTS, HUB_INPUT_STARTS, SHARED_UNITS};
+use crate::interface::{
+    chassis_outputs, input_slot, CHASSIS_INPUTS, CHASSIS_OUTPUT_NAMES, HUB_INPUTS,
+    HUB_INPUT_STARTS, INPUT_NAMES, SHARED_UNITS, VR_CHASSIS_OUTPUT0,
+};
 
 /// Name of the parameter file in the FMU's `resources/`.
 pub const RESOURCE_FILE: &str = "suspension.json";
 
 // Value references (all Real).
-const VR_INPUT0: u32 = 0; // F_wc_x .. M_wc_z, s_rack: 0..=6
+// F_wc_x .. M_wc_z, s_rack: 0..=6; f_ch_x .. dw_ch_z: 34..=42 (interface).
 const VR_OUTPUT0: u32 = 7; // a_wc_x .. camber: 7..=22
 const VR_K_S: u32 = 23;
 const VR_C_D: u32 = 24;
@@ -46,8 +51,9 @@ const VR_L_0: u32 = 25;
 const VR_STATE0: u32 = 26; // phi, phi_dot, s, s_dot: 26..=29
 const VR_DER0: u32 = 30; // der(phi) .. der(s_dot): 30..=33
 
-const N_INPUTS: usize = 7;
+const N_INPUTS: usize = INPUT_NAMES.len();
 const N_OUTPUTS: usize = 16;
+const N_CHASSIS_OUTPUTS: usize = CHASSIS_OUTPUT_NAMES.len();
 
 /// A continuous output of the physics model.
 const fn output(
@@ -134,8 +140,14 @@ const fn derivative(
 }
 
 /// The hub inputs both FMUs share, then the physics outputs, parameters,
-/// states and derivatives.
-const VARIABLES: [Variable; 34] = concat(HUB_INPUTS, [
+/// states and derivatives, then the chassis motion and the chassis loads.
+const VARIABLES: [Variable; 67] = concat(
+    concat::<Variable, 34, 9, 43>(SUSPENSION_VARIABLES, CHASSIS_INPUTS),
+    chassis_outputs(Variability::Continuous, ALL),
+);
+
+/// The chassis-fixed model's table: value references 0..=33.
+const SUSPENSION_VARIABLES: [Variable; 34] = concat(HUB_INPUTS, [
         output("a_wc_x", 7, "m/s2", "Acceleration of the wheel centre, chassis frame x", ALL),
         output("a_wc_y", 8, "m/s2", "Acceleration of the wheel centre, chassis frame y", ALL),
         output("a_wc_z", 9, "m/s2", "Acceleration of the wheel centre, chassis frame z", ALL),
@@ -170,20 +182,6 @@ const UNITS: [Unit; 10] = concat(
     SHARED_UNITS,
     [
         Unit {
-            name: "rad/s",
-            kg: 0,
-            m: 0,
-            s: -1,
-            rad: 1,
-        },
-        Unit {
-            name: "rad/s2",
-            kg: 0,
-            m: 0,
-            s: -2,
-            rad: 1,
-        },
-        Unit {
             name: "N/m",
             kg: 1,
             m: 0,
@@ -201,13 +199,19 @@ const UNITS: [Unit; 10] = concat(
 );
 
 const STATES: &[&str] = &["phi", "phi_dot", "s", "s_dot"];
+/// The accelerations depend on the states and every input: the chassis'
+/// motion loads every body.
 const ALL: &[&str] = &[
     "phi", "phi_dot", "s", "s_dot", "F_wc_x", "F_wc_y", "F_wc_z", "M_wc_x", "M_wc_y", "M_wc_z",
-    "s_rack",
+    "s_rack", "f_ch_x", "f_ch_y", "f_ch_z", "w_ch_x", "w_ch_y", "w_ch_z", "dw_ch_x", "dw_ch_y",
+    "dw_ch_z",
 ];
-/// What the initial states are computed from (inputs and parameters).
+/// What the initial states are computed from (inputs and parameters): the
+/// static equilibrium on the chassis as it moves at the start (a steady
+/// turn's centripetal load or a braking car's pitch included).
 const INIT_DEPS: &[&str] = &[
-    "F_wc_x", "F_wc_y", "F_wc_z", "M_wc_x", "M_wc_y", "M_wc_z", "s_rack", "k_S", "l_0",
+    "F_wc_x", "F_wc_y", "F_wc_z", "M_wc_x", "M_wc_y", "M_wc_z", "s_rack", "f_ch_x", "f_ch_y",
+    "f_ch_z", "w_ch_x", "w_ch_y", "w_ch_z", "dw_ch_x", "dw_ch_y", "dw_ch_z", "k_S", "l_0",
 ];
 const POSE: &[&str] = &["phi", "s"];
 const STRUT: &[&str] = &["phi", "phi_dot"];
@@ -273,7 +277,33 @@ impl MechanismRange {
 #[derive(Debug, Clone, Copy)]
 struct Snapshot {
     outputs: [f64; N_OUTPUTS],
+    chassis: [f64; N_CHASSIS_OUTPUTS],
     derivative: [f64; 4],
+}
+
+/// The chassis-load outputs in [`CHASSIS_OUTPUT_NAMES`] order.
+pub fn chassis_load_values(c: &ChassisLoads) -> [f64; N_CHASSIS_OUTPUTS] {
+    let v = [
+        c.force,
+        c.moment,
+        c.uca_front,
+        c.uca_rear,
+        c.lca_front,
+        c.lca_rear,
+        c.strut_top,
+        c.tie_rod_inner,
+    ];
+    std::array::from_fn(|i| v[i / 3][i % 3])
+}
+
+/// The inputs an instance of `susp` starts with: the design load, and the
+/// chassis at rest under the suspension file's gravity.
+pub fn input_starts(susp: &Suspension) -> [f64; N_INPUTS] {
+    let rest = ChassisMotion::at_rest(susp.gravity);
+    let mut u = [0.0; N_INPUTS];
+    u[..7].copy_from_slice(&HUB_INPUT_STARTS);
+    u[9] = rest.f.z;
+    u
 }
 
 /// The physics FMU instance.
@@ -285,7 +315,8 @@ pub struct PhysicsFmu {
     fingerprint: u64,
     sd: SpringDamper,
     range: MechanismRange,
-    /// F_wc [N], M_wc [N m] in frame C, s_rack [m].
+    /// F_wc [N], M_wc [N m] in frame C, s_rack [m], then the chassis
+    /// motion f_ch [m/s2], w_ch [rad/s], dw_ch [rad/s2] (`INPUT_NAMES`).
     inputs: [f64; N_INPUTS],
     state: State,
     /// Lazily computed outputs (cleared whenever state, inputs or
@@ -304,9 +335,9 @@ impl PhysicsFmu {
         PhysicsFmu {
             sd: SpringDamper::of(&susp),
             range: MechanismRange::of(&susp),
+            inputs: input_starts(&susp),
             susp: Arc::new(susp),
             fingerprint,
-            inputs: HUB_INPUT_STARTS,
             state: State::default(),
             cache: Cell::new(None),
         }
@@ -323,6 +354,9 @@ impl PhysicsFmu {
             moment: Vector3::new(u[3], u[4], u[5]),
             frame: LoadFrame::Carrier,
             s_rack: self.susp.rack_command(u[6]),
+            chassis: Some(ChassisMotion::from_array(
+                u[7..].try_into().expect("nine chassis inputs"),
+            )),
         }
     }
 
@@ -334,6 +368,7 @@ impl PhysicsFmu {
             .map_err(|e| self.physics_fault(e))?;
         let snap = Snapshot {
             outputs: Outputs::new(&self.susp, &ev).values(),
+            chassis: chassis_load_values(&chassis_loads(&self.susp, &ev.kinetic())),
             derivative: [self.state.phi_dot, ev.phi_ddot, self.state.s_dot, ev.s_ddot],
         };
         self.cache.set(Some(snap));
@@ -371,7 +406,8 @@ impl Model for PhysicsFmu {
         fixed-step explicit Euler solver: stable up to a 0.01 s step, accurate at 0.001 s (the \
         DefaultExperiment stepSize).";
     const KIND: Kind = Kind::Continuous { n_states: 4 };
-    const STATE_VERSION: u32 = 1;
+    /// 2: the chassis-motion inputs.
+    const STATE_VERSION: u32 = 2;
     const RESOURCES: &'static [Resource] = &[Resource {
         name: RESOURCE_FILE,
         source: "src/physics/suspension.json",
@@ -387,7 +423,7 @@ impl Model for PhysicsFmu {
 
     fn reset(&mut self) {
         self.sd = SpringDamper::of(&self.susp);
-        self.inputs = HUB_INPUT_STARTS;
+        self.inputs = input_starts(&self.susp);
         self.state = State::default();
         self.cache.set(None);
     }
@@ -414,8 +450,8 @@ impl Model for PhysicsFmu {
             }
         };
         match vr {
-            v if (VR_INPUT0..VR_INPUT0 + N_INPUTS as u32).contains(&v) => {
-                self.inputs[(v - VR_INPUT0) as usize] = value;
+            v if input_slot(v).is_some() => {
+                self.inputs[input_slot(v).expect("an input")] = value;
             }
             VR_K_S => {
                 at_least(0.0, false)?;
@@ -443,11 +479,14 @@ impl Model for PhysicsFmu {
     fn get_real(&self, vr: u32) -> Result<f64, ModelError> {
         let x = self.state;
         Ok(match vr {
-            v if (VR_INPUT0..VR_INPUT0 + N_INPUTS as u32).contains(&v) => {
-                self.inputs[(v - VR_INPUT0) as usize]
-            }
+            v if input_slot(v).is_some() => self.inputs[input_slot(v).expect("an input")],
             v if (VR_OUTPUT0..VR_OUTPUT0 + N_OUTPUTS as u32).contains(&v) => {
                 self.snapshot()?.outputs[(v - VR_OUTPUT0) as usize]
+            }
+            v if (VR_CHASSIS_OUTPUT0..VR_CHASSIS_OUTPUT0 + N_CHASSIS_OUTPUTS as u32)
+                .contains(&v) =>
+            {
+                self.snapshot()?.chassis[(v - VR_CHASSIS_OUTPUT0) as usize]
             }
             VR_K_S => self.sd.k_s,
             VR_C_D => self.sd.c_d,
@@ -553,10 +592,11 @@ impl Model for PhysicsFmu {
         }
         self.state = State::from_array([v[0], v[1], v[2], v[3]]);
         self.inputs.copy_from_slice(&v[4..4 + N_INPUTS]);
+        let sd = &v[4 + N_INPUTS..];
         self.sd = SpringDamper {
-            k_s: v[11],
-            c_d: v[12],
-            l_0: v[13],
+            k_s: sd[0],
+            c_d: sd[1],
+            l_0: sd[2],
         };
         self.cache.set(None);
         Ok(())

@@ -44,10 +44,14 @@ pub struct Coms {
 pub struct Geometry {
     /// +1 for a left corner (wheel centre at +y), -1 for a right one.
     pub side: f64,
+    /// LCA rear pivot (the axis' origin) and front pivot.
     lca_origin: V3,
+    lca_front: V3,
     /// Unit LCA axis; positive rotation about it lifts the ball joint.
     lca_axis: V3,
+    /// UCA rear pivot (the axis' origin) and front pivot.
     uca_origin: V3,
+    uca_front: V3,
     uca_axis: V3,
     lbj0: V3,
     ubj0: V3,
@@ -72,6 +76,17 @@ pub struct Geometry {
     /// Tie-rod CoM as a fraction of the way from the rack end to the outer
     /// point (projection of the Table B CoM on the rod axis).
     tie_com_fraction: f64,
+}
+
+/// The chassis-side joints that do not move [m], chassis frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ChassisJoints {
+    pub uca_front: V3,
+    pub uca_rear: V3,
+    pub lca_front: V3,
+    pub lca_rear: V3,
+    /// The strut's chassis (top) mount.
+    pub strut_top: V3,
 }
 
 /// Positions and orientations at one (phi, s).
@@ -278,8 +293,10 @@ impl Geometry {
         let mut g = Geometry {
             side,
             lca_origin: lr,
+            lca_front: lf,
             lca_axis,
             uca_origin: ur,
+            uca_front: uf,
             uca_axis,
             lbj0,
             ubj0,
@@ -368,6 +385,19 @@ impl Geometry {
     }
     pub fn uca_pivot(&self) -> (V3, V3) {
         (self.uca_origin, self.uca_axis)
+    }
+
+    /// The joints fixed in the chassis: where the corner's reactions act
+    /// on the body (the tie rod's inner joint moves with the rack and is
+    /// in the pose).
+    pub fn chassis_joints(&self) -> ChassisJoints {
+        ChassisJoints {
+            uca_front: self.uca_front,
+            uca_rear: self.uca_origin,
+            lca_front: self.lca_front,
+            lca_rear: self.lca_origin,
+            strut_top: self.strut_chassis,
+        }
     }
 
     /// `P cos(psi) + Q sin(psi) = K` for a given LBJ.

@@ -44,6 +44,7 @@ pub fn simulate_with(
         return Err(PhysicsError::Maneuver("no rows".into()));
     }
     let inputs = |k: usize| Inputs {
+        chassis: None,
         force: [cols[1][k], cols[2][k], cols[3][k]].into(),
         moment: [cols[4][k], cols[5][k], cols[6][k]].into(),
         frame: LoadFrame::Carrier,
