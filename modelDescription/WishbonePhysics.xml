@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="WishbonePhysics"
-  guid="{f75c5101-2a27-5c76-b866-26442f68ff61}"
+  guid="{67868ae1-9971-53bd-ad65-0020be241040}"
   description="Rigid multibody model of a front-left double-wishbone suspension (chassis fixed, gravity on): LCA angle as the generalized coordinate, closed-form loop closure, Kane&apos;s equation with the mass and inertia of carrier, UCA, LCA, tie rod and rack, linear spring/damper with bump and rebound stops, 30 Hz rack actuator, RK4 at 1 ms. Hub loads in the wheel-carrier frame; outputs in the chassis frame (ISO 8855). Starts at static equilibrium for the initial inputs. Geometry from resources/suspension.json. Model Exchange under a fixed-step explicit Euler solver: stable up to a 0.01 s step, accurate at 0.001 s (the DefaultExperiment stepSize)."
   generationTool="Wishbone 0.1.0"
   variableNamingConvention="flat"
@@ -206,12 +206,144 @@
     <ScalarVariable name="der(s_dot)" valueReference="33" causality="local" variability="continuous" initial="calculated" description="Derivative of s_dot (30 Hz critically damped rack actuator)">
       <Real unit="m/s2" derivative="30"/>
     </ScalarVariable>
+    <!-- 35 -->
+    <ScalarVariable name="f_ch_x" valueReference="34" causality="input" variability="continuous" description="Specific force (acceleration minus gravity) of the chassis origin, chassis x">
+      <Real unit="m/s2" start="0"/>
+    </ScalarVariable>
+    <!-- 36 -->
+    <ScalarVariable name="f_ch_y" valueReference="35" causality="input" variability="continuous" description="Specific force (acceleration minus gravity) of the chassis origin, chassis y">
+      <Real unit="m/s2" start="0"/>
+    </ScalarVariable>
+    <!-- 37 -->
+    <ScalarVariable name="f_ch_z" valueReference="36" causality="input" variability="continuous" description="Specific force (acceleration minus gravity) of the chassis origin, chassis z (+g at rest)">
+      <Real unit="m/s2" start="9.81"/>
+    </ScalarVariable>
+    <!-- 38 -->
+    <ScalarVariable name="w_ch_x" valueReference="37" causality="input" variability="continuous" description="Angular velocity of the chassis, chassis x (roll rate)">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <!-- 39 -->
+    <ScalarVariable name="w_ch_y" valueReference="38" causality="input" variability="continuous" description="Angular velocity of the chassis, chassis y (pitch rate)">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <!-- 40 -->
+    <ScalarVariable name="w_ch_z" valueReference="39" causality="input" variability="continuous" description="Angular velocity of the chassis, chassis z (yaw rate)">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <!-- 41 -->
+    <ScalarVariable name="dw_ch_x" valueReference="40" causality="input" variability="continuous" description="Angular acceleration of the chassis, chassis x">
+      <Real unit="rad/s2" start="0"/>
+    </ScalarVariable>
+    <!-- 42 -->
+    <ScalarVariable name="dw_ch_y" valueReference="41" causality="input" variability="continuous" description="Angular acceleration of the chassis, chassis y">
+      <Real unit="rad/s2" start="0"/>
+    </ScalarVariable>
+    <!-- 43 -->
+    <ScalarVariable name="dw_ch_z" valueReference="42" causality="input" variability="continuous" description="Angular acceleration of the chassis, chassis z">
+      <Real unit="rad/s2" start="0"/>
+    </ScalarVariable>
+    <!-- 44 -->
+    <ScalarVariable name="F_ch_x" valueReference="43" causality="output" variability="continuous" initial="calculated" description="Total force of the corner on the chassis through every chassis-side joint, chassis x">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 45 -->
+    <ScalarVariable name="F_ch_y" valueReference="44" causality="output" variability="continuous" initial="calculated" description="Total force of the corner on the chassis through every chassis-side joint, chassis y">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 46 -->
+    <ScalarVariable name="F_ch_z" valueReference="45" causality="output" variability="continuous" initial="calculated" description="Total force of the corner on the chassis through every chassis-side joint, chassis z">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 47 -->
+    <ScalarVariable name="M_ch_x" valueReference="46" causality="output" variability="continuous" initial="calculated" description="Moment of the corner&apos;s forces on the chassis about the chassis origin, chassis x">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 48 -->
+    <ScalarVariable name="M_ch_y" valueReference="47" causality="output" variability="continuous" initial="calculated" description="Moment of the corner&apos;s forces on the chassis about the chassis origin, chassis y">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 49 -->
+    <ScalarVariable name="M_ch_z" valueReference="48" causality="output" variability="continuous" initial="calculated" description="Moment of the corner&apos;s forces on the chassis about the chassis origin, chassis z">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 50 -->
+    <ScalarVariable name="F_uca_f_x" valueReference="49" causality="output" variability="continuous" initial="calculated" description="Force of the upper control arm on the chassis at its front pivot, chassis x (axial force split half and half)">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 51 -->
+    <ScalarVariable name="F_uca_f_y" valueReference="50" causality="output" variability="continuous" initial="calculated" description="Force of the upper control arm on the chassis at its front pivot, chassis y">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 52 -->
+    <ScalarVariable name="F_uca_f_z" valueReference="51" causality="output" variability="continuous" initial="calculated" description="Force of the upper control arm on the chassis at its front pivot, chassis z">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 53 -->
+    <ScalarVariable name="F_uca_r_x" valueReference="52" causality="output" variability="continuous" initial="calculated" description="Force of the upper control arm on the chassis at its rear pivot, chassis x (axial force split half and half)">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 54 -->
+    <ScalarVariable name="F_uca_r_y" valueReference="53" causality="output" variability="continuous" initial="calculated" description="Force of the upper control arm on the chassis at its rear pivot, chassis y">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 55 -->
+    <ScalarVariable name="F_uca_r_z" valueReference="54" causality="output" variability="continuous" initial="calculated" description="Force of the upper control arm on the chassis at its rear pivot, chassis z">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 56 -->
+    <ScalarVariable name="F_lca_f_x" valueReference="55" causality="output" variability="continuous" initial="calculated" description="Force of the lower control arm on the chassis at its front pivot, chassis x (axial force split half and half)">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 57 -->
+    <ScalarVariable name="F_lca_f_y" valueReference="56" causality="output" variability="continuous" initial="calculated" description="Force of the lower control arm on the chassis at its front pivot, chassis y">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 58 -->
+    <ScalarVariable name="F_lca_f_z" valueReference="57" causality="output" variability="continuous" initial="calculated" description="Force of the lower control arm on the chassis at its front pivot, chassis z">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 59 -->
+    <ScalarVariable name="F_lca_r_x" valueReference="58" causality="output" variability="continuous" initial="calculated" description="Force of the lower control arm on the chassis at its rear pivot, chassis x (axial force split half and half)">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 60 -->
+    <ScalarVariable name="F_lca_r_y" valueReference="59" causality="output" variability="continuous" initial="calculated" description="Force of the lower control arm on the chassis at its rear pivot, chassis y">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 61 -->
+    <ScalarVariable name="F_lca_r_z" valueReference="60" causality="output" variability="continuous" initial="calculated" description="Force of the lower control arm on the chassis at its rear pivot, chassis z">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 62 -->
+    <ScalarVariable name="F_sd_top_x" valueReference="61" causality="output" variability="continuous" initial="calculated" description="Force of the spring/damper on the chassis at its top mount, chassis x">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 63 -->
+    <ScalarVariable name="F_sd_top_y" valueReference="62" causality="output" variability="continuous" initial="calculated" description="Force of the spring/damper on the chassis at its top mount, chassis y">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 64 -->
+    <ScalarVariable name="F_sd_top_z" valueReference="63" causality="output" variability="continuous" initial="calculated" description="Force of the spring/damper on the chassis at its top mount, chassis z">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 65 -->
+    <ScalarVariable name="F_tr_in_x" valueReference="64" causality="output" variability="continuous" initial="calculated" description="Force on the chassis at the tie rod&apos;s inner joint (through the rack with its inertia and actuator, or the toe link&apos;s chassis joint), chassis x">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 66 -->
+    <ScalarVariable name="F_tr_in_y" valueReference="65" causality="output" variability="continuous" initial="calculated" description="Force on the chassis at the tie rod&apos;s inner joint, chassis y">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 67 -->
+    <ScalarVariable name="F_tr_in_z" valueReference="66" causality="output" variability="continuous" initial="calculated" description="Force on the chassis at the tie rod&apos;s inner joint, chassis z">
+      <Real unit="N"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="8" dependencies="1 2 3 4 5 6 7 27 28 29 30" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="9" dependencies="1 2 3 4 5 6 7 27 28 29 30" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="10" dependencies="1 2 3 4 5 6 7 27 28 29 30" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="8" dependencies="1 2 3 4 5 6 7 27 28 29 30 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="9" dependencies="1 2 3 4 5 6 7 27 28 29 30 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="10" dependencies="1 2 3 4 5 6 7 27 28 29 30 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="11" dependencies="27 28" dependenciesKind="dependent dependent"/>
       <Unknown index="12" dependencies="27 28" dependenciesKind="dependent dependent"/>
       <Unknown index="13" dependencies="27 28" dependenciesKind="dependent dependent"/>
@@ -225,38 +357,86 @@
       <Unknown index="21" dependencies="27" dependenciesKind="dependent"/>
       <Unknown index="22" dependencies="27 29" dependenciesKind="dependent dependent"/>
       <Unknown index="23" dependencies="27 29" dependenciesKind="dependent dependent"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 27 28 29 30 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 27 28 29 30 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 27 28 29 30 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 27 28 29 30 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 27 28 29 30 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 27 28 29 30 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 27 28 29 30 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 27 28 29 30 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 27 28 29 30 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 27 28 29 30 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 27 28 29 30 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 27 28 29 30 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 27 28 29 30 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 27 28 29 30 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7 27 28 29 30 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 27 28 29 30 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 27 28 29 30 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 27 28 29 30 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 27 28 29 30 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 27 28 29 30 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 7 27 28 29 30 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 27 28 29 30 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 27 28 29 30 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 7 27 28 29 30 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
       <Unknown index="31" dependencies="28" dependenciesKind="dependent"/>
-      <Unknown index="32" dependencies="1 2 3 4 5 6 7 27 28 29 30" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="32" dependencies="1 2 3 4 5 6 7 27 28 29 30 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="33" dependencies="30" dependenciesKind="dependent"/>
       <Unknown index="34" dependencies="7 29 30" dependenciesKind="dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="8" dependencies="1 2 3 4 5 6 7 24 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="9" dependencies="1 2 3 4 5 6 7 24 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="10" dependencies="1 2 3 4 5 6 7 24 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="11" dependencies="1 2 3 4 5 6 7 24 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="12" dependencies="1 2 3 4 5 6 7 24 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="13" dependencies="1 2 3 4 5 6 7 24 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="14" dependencies="1 2 3 4 5 6 7 24 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="15" dependencies="1 2 3 4 5 6 7 24 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="16" dependencies="1 2 3 4 5 6 7 24 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="17" dependencies="1 2 3 4 5 6 7 24 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="18" dependencies="1 2 3 4 5 6 7 24 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="19" dependencies="1 2 3 4 5 6 7 24 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="20" dependencies="1 2 3 4 5 6 7 24 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="21" dependencies="1 2 3 4 5 6 7 24 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="22" dependencies="1 2 3 4 5 6 7 24 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="23" dependencies="1 2 3 4 5 6 7 24 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="27" dependencies="1 2 3 4 5 6 7 24 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="28" dependencies="1 2 3 4 5 6 7 24 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="29" dependencies="1 2 3 4 5 6 7 24 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="30" dependencies="1 2 3 4 5 6 7 24 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="31" dependencies="1 2 3 4 5 6 7 24 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="32" dependencies="1 2 3 4 5 6 7 24 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="33" dependencies="1 2 3 4 5 6 7 24 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="34" dependencies="1 2 3 4 5 6 7 24 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="8" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="9" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="10" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="11" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="12" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="13" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="14" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="15" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="16" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="17" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="18" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="19" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="20" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="21" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="22" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="23" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="27" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="28" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="29" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="30" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="31" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="32" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="33" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 7 24 26 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -48,15 +48,17 @@ MANEUVERS = [
     "dlc_100",
 ]
 
-#: Output vectors compared, each with its three components.
-VECTORS = ["a_wc", "F_lcas", "v_wc", "r_wc"]
+#: Output vectors compared, each with its three components: the
+#: suspension's, then the corner's force and moment on the chassis.
+VECTORS = ["a_wc", "F_lcas", "v_wc", "r_wc", "F_ch", "M_ch"]
 #: Scalar outputs compared (WishboneNarx has every output of WishbonePhysics).
 SCALARS = ["q_lca", "l_sd", "toe", "camber"]
 #: Every output group, in table order.
 GROUPS = VECTORS + SCALARS
 #: Units for the plots.
 UNITS = {"a_wc": "m/s$^2$", "F_lcas": "N", "v_wc": "m/s", "r_wc": "m",
-         "q_lca": "rad", "l_sd": "m", "toe": "rad", "camber": "rad"}
+         "q_lca": "rad", "l_sd": "m", "toe": "rad", "camber": "rad",
+         "F_ch": "N", "M_ch": "N m"}
 #: The envelope monitor's score: a sample's error is the largest |error| /
 #: range over the components of these groups; "large" beyond LARGE_ERROR,
 #: "good" below GOOD_ERROR.
