@@ -1,10 +1,13 @@
-//! One 1 ms HIL cycle of each FMU through the FMI 2.0 C entry points
-//! (`wishbone::fmi::api`, which the exported `fmi2*` symbols call one to
-//! one): `fmi2SetReal` (the inputs) + `fmi2DoStep(1 ms)` + `fmi2GetReal`
-//! (all 16 Real outputs, the full set both FMUs share) + `fmi2GetBoolean`
-//! (in_envelope, WishboneNarx), for WishboneNarx and WishbonePhysics in one run, their
-//! ratio, and the test fixture `Lag` (six first-order lags, a few
-//! multiply-adds), whose cycle is the FMI layer's own cost.
+//! One 1 ms HIL cycle of each FMU as an importer runs it, through the FMI
+//! 2.0 C entry points (`wishbone::fmi::api`, which the exported `fmi2*`
+//! symbols call one to one): `fmi2SetReal` (all 16 inputs: hub loads, rack
+//! command and the chassis motion of a car that moves) + `fmi2DoStep(1 ms)`
+//! + `fmi2GetReal` (all 40 Real outputs both FMUs share: the suspension's
+//! 16, the wrench on the chassis and the six joints' reactions) +
+//! `fmi2GetBoolean` (in_envelope, WishboneNarx), for WishboneNarx and
+//! WishbonePhysics in one run, their ratio, and the test fixture `Lag` (six
+//! first-order lags, a few multiply-adds), whose cycle is the FMI layer's
+//! own cost.
 
 use std::ffi::{c_void, CString};
 use std::hint::black_box;
@@ -86,8 +89,12 @@ fn started<M: Model>() -> Fmi2Component {
     }
 }
 
-/// Hub loads of a moderate corner at tick k, inside the training envelope.
-fn hub_loads(k: u64) -> [f64; 7] {
+/// Inputs per cycle: hub loads, rack command, chassis motion.
+const N_U: usize = 16;
+
+/// Hub loads of a moderate corner at tick k, inside the training envelope,
+/// on a body that brakes, corners, heaves, rolls and pitches.
+fn hub_loads(k: u64) -> [f64; N_U] {
     let t = k as f64 * 1e-3;
     [
         -50.0 * (3.0 * t).sin(),
@@ -97,6 +104,15 @@ fn hub_loads(k: u64) -> [f64; 7] {
         3.0 * t.sin(),
         (2.0 * t).cos(),
         0.002 * (2.0 * t).sin(),
+        -2.0 * (3.0 * t).sin(),
+        3.0 * (2.0 * t).sin(),
+        9.81 + 1.5 * (7.0 * t).sin(),
+        0.1 * (5.0 * t).sin(),
+        -0.05 * (4.0 * t).sin(),
+        0.3 * (2.0 * t).sin(),
+        0.5 * (5.0 * t).cos(),
+        -0.2 * (4.0 * t).cos(),
+        0.6 * (2.0 * t).cos(),
     ]
 }
 
@@ -104,8 +120,9 @@ fn hub_loads(k: u64) -> [f64; 7] {
 /// (the sines would otherwise be a quarter of the NARX cycle).
 const TABLE: usize = 6283;
 
-/// Real outputs read per cycle: a_wc .. camber, value references 7..=22.
-const N_Y: usize = 16;
+/// Real outputs read per cycle: a_wc .. camber (value references 7..=22)
+/// and the loads on the chassis (43..=66).
+const N_Y: usize = 40;
 
 /// A started instance and the value references one cycle sets and reads.
 struct Rig<M: Model> {
@@ -131,7 +148,7 @@ impl<M: Model> Rig<M> {
     }
 
     /// One cycle on the next table row; panics if the FMU refused it.
-    fn cycle(&mut self, table: &[[f64; 7]], y: &mut [f64; N_Y]) {
+    fn cycle(&mut self, table: &[[f64; N_U]], y: &mut [f64; N_Y]) {
         let u = &table[self.k as usize % TABLE];
         let (nu, ny) = (self.u_vr.len(), self.y_vr.len());
         // SAFETY: our live instance and arrays of the stated lengths.
@@ -152,7 +169,7 @@ impl<M: Model> Rig<M> {
     }
 
     /// Mean wall time of `steps` cycles [s].
-    fn per_step(&mut self, table: &[[f64; 7]], steps: u64) -> f64 {
+    fn per_step(&mut self, table: &[[f64; N_U]], steps: u64) -> f64 {
         let mut y = [0.0; N_Y];
         let t = Instant::now();
         for _ in 0..steps {
@@ -161,7 +178,7 @@ impl<M: Model> Rig<M> {
         t.elapsed().as_secs_f64() / steps as f64
     }
 
-    fn bench(&mut self, c: &mut Criterion, table: &[[f64; 7]]) {
+    fn bench(&mut self, c: &mut Criterion, table: &[[f64; N_U]]) {
         let name = format!(
             "{}: fmi2SetReal({}) + fmi2DoStep(1 ms) + fmi2GetReal({})",
             M::MODEL_IDENTIFIER,
@@ -181,11 +198,23 @@ impl<M: Model> Drop for Rig<M> {
 }
 
 fn steps(c: &mut Criterion) {
-    const HUB_U: [u32; 7] = [0, 1, 2, 3, 4, 5, 6];
-    const HUB_Y: [u32; N_Y] = [7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22];
-    let table: Vec<[f64; 7]> = (0..TABLE as u64).map(hub_loads).collect();
-    let mut narx = Rig::<NarxFmu>::new(&HUB_U, &HUB_Y, Some(0));
-    let mut physics = Rig::<PhysicsFmu>::new(&HUB_U, &HUB_Y, None);
+    const U: [u32; N_U] = [0, 1, 2, 3, 4, 5, 6, 34, 35, 36, 37, 38, 39, 40, 41, 42];
+    const Y: [u32; N_Y] = {
+        let mut y = [0; N_Y];
+        let mut i = 0;
+        while i < N_Y {
+            y[i] = if i < 16 {
+                7 + i as u32
+            } else {
+                43 + (i - 16) as u32
+            };
+            i += 1;
+        }
+        y
+    };
+    let table: Vec<[f64; N_U]> = (0..TABLE as u64).map(hub_loads).collect();
+    let mut narx = Rig::<NarxFmu>::new(&U, &Y, Some(0));
+    let mut physics = Rig::<PhysicsFmu>::new(&U, &Y, None);
     let mut layer = Rig::<Lag>::new(&[0, 1, 2, 3, 4, 5], &[6, 7, 8, 9, 10, 11], None);
     narx.bench(c, &table);
     physics.bench(c, &table);

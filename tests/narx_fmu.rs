@@ -170,11 +170,9 @@ fn outputs_equal_the_library_closed_loop_less_its_rest_and_a_wc_projected() {
             moment: nalgebra::Vector3::new(u[3], u[4], u[5]),
             chassis: ChassisMotion::at_rest(nalgebra::Vector3::new(0.0, 0.0, -9.81)),
         };
-        let projected = map
-            .outputs(q, [a[0], a[1], a[2]], u[6], &drive)
-            .unwrap()
-            .a_wc;
-        map.advance(q);
+        let mapped = map.outputs(q, [a[0], a[1], a[2]], u[6], &drive).unwrap();
+        let projected = mapped.a_wc;
+        map.advance(&mapped);
         for (&(file, o, n, zero_at_rest), want) in nets.iter().zip(&want) {
             let (got, want) = (&y[o..o + n], &want[n * k..n * k + n]);
             let want = if zero_at_rest { &projected[..] } else { want };

@@ -369,7 +369,7 @@ impl NarxFmu {
         self.outputs[slot(VR_V_WC)..slot(VR_V_WC) + 3].copy_from_slice(&y.v_wc);
         self.outputs[slot(VR_R_WC)..slot(VR_R_WC) + 3].copy_from_slice(&y.pose[..3]);
         self.outputs[slot(VR_Q_LCA)..slot(VR_Q_LCA) + 4].copy_from_slice(&y.pose[3..]);
-        self.pose.advance(y.pose[3]);
+        self.pose.advance(&y);
         Ok(())
     }
 
@@ -576,7 +576,7 @@ impl Model for NarxFmu {
         let chassis: [f64; N_CHASSIS_OUTPUTS] =
             take(N_CHASSIS_OUTPUTS)?.try_into().expect("length checked");
         let in_envelope = take(1)?[0] != 0.0;
-        let pose: [f64; 4] = take(4)?.try_into().expect("length checked");
+        let pose: [f64; 5] = take(5)?.try_into().expect("length checked");
         let mut next = self.nets.clone();
         for net in &mut next {
             let len = take(1)?[0];

@@ -57,6 +57,7 @@ use crate::physics::dynamics::{
 };
 use crate::physics::frame::ChassisMotion;
 use crate::physics::integrator::{rk4, STEP};
+use crate::physics::kinematics::{Motion, Pose};
 use crate::physics::reactions::{chassis_loads, ChassisLoads, Kinetic};
 use crate::physics::Suspension;
 
@@ -74,6 +75,10 @@ pub struct PoseOutputs {
     pub pose: [f64; 7],
     /// The corner's loads on the chassis.
     pub chassis: ChassisLoads,
+    /// [rad/s] the LCA rate used.
+    pub q_dot: f64,
+    /// The pose and velocities at this sample.
+    pub kinematics: (Pose, Motion),
 }
 
 /// What drives the corner at a sample: the hub loads in frame C and the
@@ -95,6 +100,12 @@ pub struct PoseMap {
     sd: SpringDamper,
     /// [rad] q_lca at the last two samples, k-1 and k-2, for its rate.
     q_past: [f64; 2],
+    /// [rad/s] the rate the last sample's outputs used.
+    q_dot_past: f64,
+    /// The last sample's pose and velocities (a function of `q_past[0]`,
+    /// `q_dot_past` and the rack state, kept so the chassis load does not
+    /// solve the loops again; `None` after a reset or a state restore).
+    past: Option<(Pose, Motion)>,
     /// [rad] range of `q_lca` in which the loops close at zero rack travel
     /// (the network's output is held inside it).
     q_range: (f64, f64),
@@ -113,6 +124,8 @@ impl PoseMap {
             q_range: susp.geometry.phi_range(0.0),
             sd: SpringDamper::of(&susp),
             q_past: [0.0; 2],
+            q_dot_past: 0.0,
+            past: None,
             susp: Arc::new(susp),
             s: 0.0,
             s_dot: 0.0,
@@ -123,14 +136,18 @@ impl PoseMap {
     /// WishbonePhysics initializes).
     pub fn reset(&mut self, q: f64, s_rack: f64) {
         self.q_past = [q; 2];
+        self.q_dot_past = 0.0;
+        self.past = None;
         self.s = s_rack;
         self.s_dot = 0.0;
     }
 
     /// Take `q` as the current sample's angle: the history for the next
     /// sample's rate.
-    pub fn advance(&mut self, q: f64) {
-        self.q_past = [q, self.q_past[0]];
+    pub fn advance(&mut self, y: &PoseOutputs) {
+        self.q_past = [y.pose[3], self.q_past[0]];
+        self.q_dot_past = y.q_dot;
+        self.past = Some((y.kinematics.0, y.kinematics.1));
     }
 
     /// One 1 ms step of the rack actuator with `s_rack` held.
@@ -145,13 +162,21 @@ impl PoseMap {
     }
 
     /// The state between samples: rack travel and rate, q_lca at k-1 and
-    /// k-2 (for FMU states).
-    pub fn state(&self) -> [f64; 4] {
-        [self.s, self.s_dot, self.q_past[0], self.q_past[1]]
+    /// k-2 and the rate at k-1 (for FMU states).
+    pub fn state(&self) -> [f64; 5] {
+        [
+            self.s,
+            self.s_dot,
+            self.q_past[0],
+            self.q_past[1],
+            self.q_dot_past,
+        ]
     }
 
-    pub fn set_state(&mut self, x: [f64; 4]) {
+    pub fn set_state(&mut self, x: [f64; 5]) {
         (self.s, self.s_dot, self.q_past) = (x[0], x[1], [x[2], x[3]]);
+        self.q_dot_past = x[4];
+        self.past = None;
     }
 
     /// Whether `q` lies in the range where the loops close.
@@ -213,21 +238,31 @@ impl PoseMap {
                 g.camber(&pose),
             ],
             chassis,
+            q_dot,
+            kinematics: (pose, vel),
         })
     }
 
     /// [N] The vertical hub force in frame C with the generalized force the
     /// chassis motion `cm` adds at the last sample's state (angle `q_k-1`,
-    /// its backward-difference rate, the rack's state): what the networks,
+    /// the rate its outputs used, the rack's state): what the networks,
     /// trained on a chassis at rest, are given on top of `F_wc_z`. An
     /// exact zero on a chassis at rest.
     pub fn chassis_load(&self, cm: &ChassisMotion) -> f64 {
-        let [q1, q2] = self.q_past;
-        let g = &self.susp.geometry;
-        let Ok(pose) = g.pose(q1, self.s) else {
+        if *cm == ChassisMotion::at_rest(self.susp.gravity) {
             return 0.0;
+        }
+        let g = &self.susp.geometry;
+        let (pose, vel) = match self.past {
+            Some(past) => past,
+            None => {
+                let q = self.q_past[0].clamp(self.q_range.0, self.q_range.1);
+                let Ok(pose) = g.pose(q, self.s) else {
+                    return 0.0;
+                };
+                (pose, g.velocities(&pose, self.q_dot_past, self.s_dot))
+            }
         };
-        let vel = g.velocities(&pose, (q1 - q2) / STEP, self.s_dot);
         let q = chassis_generalized_force(&self.susp, cm, &pose, &vel);
         let j = g.velocities(&pose, 1.0, 0.0).wheel_centre;
         q / (pose.rot_carrier * Vector3::z()).dot(&j)
@@ -308,7 +343,7 @@ mod tests {
                     y.a_wc
                 );
             }
-            map.advance(q);
+            map.advance(&y);
             // The rate is a difference quotient of the exact angle: v_wc,
             // the velocity products of a_wc and the damper's share of
             // F_lcas agree to its O(h^2) error; the physics' a_wc is on the

@@ -13,7 +13,10 @@
 //! the ball joints (9). The equations solved: the carrier's force and
 //! moment (6), the UCA's moment about its pivot axis (a revolute joint
 //! carries none; 1), the tie rod's moment about its inner joint normal to
-//! the rod (its spin is free; 2). The LCA's moment about its axis is the
+//! the rod (its spin is free; 2). The rod's equations give its force normal
+//! to it in closed form, the carrier's force balance the LBJ's, which
+//! leaves a 4 x 4 solve for the UBJ force and the rod's axial force. The
+//! LCA's moment about its axis is the
 //! tenth, consistent with the others exactly when `phi_ddot` satisfies
 //! Kane's equation: its residual is reported, and the tests hold it to
 //! round-off, which checks Kane against Newton–Euler at every state.
@@ -26,7 +29,7 @@
 //! actuator) acts there; a corner that is not steered has its toe link's
 //! inner joint on the chassis instead, with no rack mass.
 
-use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
+use nalgebra::{Matrix3, Matrix4, Vector3, Vector4};
 
 use super::dynamics::Evaluation;
 use super::frame::ChassisMotion;
@@ -171,52 +174,41 @@ pub fn chassis_loads(susp: &Suspension, k: &Kinetic) -> ChassisLoads {
     let joints = susp.geometry.chassis_joints();
     let (_, e_u) = susp.geometry.uca_pivot();
     let (_, e_l) = susp.geometry.lca_pivot();
-    let x = |r: &V3| r.cross_matrix();
 
     // Unknowns: f_l, f_u, f_t (forces on the carrier at LBJ, UBJ, TR_out).
-    let mut a = SMatrix::<f64, 9, 9>::zeros();
-    let mut b = SVector::<f64, 9>::zeros();
-    let i3 = M3::identity();
-    for col in 0..3 {
-        a.fixed_view_mut::<3, 3>(0, 3 * col).copy_from(&i3);
-    }
-    b.fixed_rows_mut::<3>(0)
-        .copy_from(&-(k.hub_force + carrier.force));
-    a.fixed_view_mut::<3, 3>(3, 3)
-        .copy_from(&x(&(p.ubj - p.lbj)));
-    a.fixed_view_mut::<3, 3>(3, 6)
-        .copy_from(&x(&(p.tr_out - p.lbj)));
-    b.fixed_rows_mut::<3>(3).copy_from(
-        &-((p.wheel_centre - p.lbj).cross(&k.hub_force)
-            + k.hub_moment
-            + (carrier.com - p.lbj).cross(&carrier.force)
-            + carrier.moment),
-    );
-    // UCA about its axis, loaded by -f_u at the UBJ.
+    // The tie rod's moment about its inner joint fixes f_t normal to the
+    // rod: rod x f_t = K's normal part, so f_t = (K x rod) / |rod|^2 + t e
+    // with the axial force t unknown.
+    let rod_axis = p.tr_out - p.tr_in;
+    let k_rod = (rod.com - p.tr_in).cross(&rod.force) + rod.moment;
+    let f_t_normal = k_rod.cross(&rod_axis) / rod_axis.norm_squared();
+    let e_rod = rod_axis.normalize();
+    // The carrier's moment about the LBJ (f_l drops out) and the UCA's
+    // about its axis (loaded by -f_u at the UBJ) in f_u and t: 4 x 4.
+    let (r_u, r_t) = (p.ubj - p.lbj, p.tr_out - p.lbj);
+    let moment_rhs = -((p.wheel_centre - p.lbj).cross(&k.hub_force)
+        + k.hub_moment
+        + (carrier.com - p.lbj).cross(&carrier.force)
+        + carrier.moment)
+        - r_t.cross(&f_t_normal);
     let a_u = joints.uca_rear;
-    a.fixed_view_mut::<1, 3>(6, 3)
-        .copy_from(&-(e_u.transpose() * x(&(p.ubj - a_u))));
-    b[6] = -e_u.dot(&((uca.com - a_u).cross(&uca.force) + uca.moment));
-    // Tie rod about its inner joint, normal to the rod, loaded by -f_t.
-    let axis = (p.tr_out - p.tr_in).normalize();
-    let n1 = axis
-        .cross(&V3::x())
-        .try_normalize(1e-6)
-        .unwrap_or_else(|| axis.cross(&V3::z()).normalize());
-    let n2 = axis.cross(&n1);
-    let rod_rhs = (rod.com - p.tr_in).cross(&rod.force) + rod.moment;
-    for (row, n) in [(7, n1), (8, n2)] {
-        a.fixed_view_mut::<1, 3>(row, 6)
-            .copy_from(&-(n.transpose() * x(&(p.tr_out - p.tr_in))));
-        b[row] = -n.dot(&rod_rhs);
-    }
-    let f = a
+    let uca_row = -e_u.cross(&(p.ubj - a_u));
+    let uca_rhs = -e_u.dot(&((uca.com - a_u).cross(&uca.force) + uca.moment));
+    let mut a = Matrix4::zeros();
+    a.fixed_view_mut::<3, 3>(0, 0)
+        .copy_from(&r_u.cross_matrix());
+    a.fixed_view_mut::<3, 1>(0, 3).copy_from(&r_t.cross(&e_rod));
+    a.fixed_view_mut::<1, 3>(3, 0)
+        .copy_from(&uca_row.transpose());
+    let b = Vector4::new(moment_rhs.x, moment_rhs.y, moment_rhs.z, uca_rhs);
+    let sol = a
         .lu()
         .solve(&b)
-        .unwrap_or_else(|| SVector::repeat(f64::NAN));
-    let f_l = V3::new(f[0], f[1], f[2]);
-    let f_u = V3::new(f[3], f[4], f[5]);
-    let f_t = V3::new(f[6], f[7], f[8]);
+        .unwrap_or_else(|| Vector4::repeat(f64::NAN));
+    let f_u = V3::new(sol[0], sol[1], sol[2]);
+    let f_t = f_t_normal + e_rod * sol[3];
+    // The carrier's force balance gives the LBJ's.
+    let f_l = -(k.hub_force + carrier.force) - f_u - f_t;
 
     // The equation left out: the LCA about its axis.
     let a_l = joints.lca_rear;
