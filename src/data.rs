@@ -1,5 +1,6 @@
 //! The 1 kHz CSV files that connect the stages: maneuver hub loads
-//! (`<name>.csv`) and physics targets (`<name>.targets.csv`).
+//! (`<name>.csv`, optionally with the chassis motion) and physics targets
+//! (`<name>.targets.csv`).
 //!
 //! Plain comma-separated numbers with one header line. Numbers are written in
 //! Rust's shortest round-trip form, so a file read back gives the same `f64`
@@ -16,19 +17,69 @@ pub const MANEUVER_HEADER: [&str; 8] = [
     "time", "F_wc_x", "F_wc_y", "F_wc_z", "M_wc_x", "M_wc_y", "M_wc_z", "s_rack",
 ];
 
+/// The chassis-motion columns a maneuver file may carry after `s_rack`
+/// (chassis axes: specific force of the origin [m/s2], angular velocity
+/// [rad/s] and acceleration [rad/s2] of the body): the corner FMUs' input
+/// names, so fmpy feeds such a file to an FMU as it is.
+pub const CHASSIS_MOTION_HEADER: [&str; 9] = [
+    "f_ch_x", "f_ch_y", "f_ch_z", "w_ch_x", "w_ch_y", "w_ch_z", "dw_ch_x", "dw_ch_y", "dw_ch_z",
+];
+
 /// Write a maneuver file (`<path>`, [`MANEUVER_HEADER`]): time, the six hub
-/// loads in frame C and the rack command, as both load generators do.
+/// loads in frame C and the rack command, as both load generators do;
+/// with `chassis`, its nine columns follow ([`CHASSIS_MOTION_HEADER`]).
+/// Without it the file is the same, byte for byte, as before the chassis
+/// columns existed (trained weights record hashes of these files).
 pub fn write_maneuver(
     path: &Path,
     time: &[f64],
     hub: &[Vec<f64>; 6],
     s_rack: &[f64],
+    chassis: Option<&[Vec<f64>; 9]>,
 ) -> Result<(), DataError> {
+    let (chassis_header, chassis): (&[&str], &[Vec<f64>]) = match chassis {
+        Some(c) => (&CHASSIS_MOTION_HEADER, c),
+        None => (&[], &[]),
+    };
+    let header: Vec<&str> = MANEUVER_HEADER
+        .iter()
+        .chain(chassis_header)
+        .copied()
+        .collect();
     let columns: Vec<&[f64]> = std::iter::once(time)
         .chain(hub.iter().map(Vec::as_slice))
         .chain(std::iter::once(s_rack))
+        .chain(chassis.iter().map(Vec::as_slice))
         .collect();
-    write_csv(path, &MANEUVER_HEADER, &columns)
+    write_csv(path, &header, &columns)
+}
+
+/// A maneuver file read back by [`read_maneuver`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct ManeuverFile {
+    /// time, hub loads and rack under [`MANEUVER_HEADER`], as
+    /// [`read_csv`] with that header gives them
+    pub table: Table,
+    /// the [`CHASSIS_MOTION_HEADER`] columns, if the file has them
+    pub chassis: Option<[Vec<f64>; 9]>,
+}
+
+/// Read a maneuver file with the header [`MANEUVER_HEADER`], or that header
+/// followed by [`CHASSIS_MOTION_HEADER`]; any other header is refused
+/// naming the file and line 1, and cells as [`read_csv`] does.
+pub fn read_maneuver(path: &Path) -> Result<ManeuverFile, DataError> {
+    let with_chassis: Vec<&str> = MANEUVER_HEADER
+        .iter()
+        .chain(&CHASSIS_MOTION_HEADER)
+        .copied()
+        .collect();
+    let mut table = read(path, &[&MANEUVER_HEADER, &with_chassis])?;
+    let chassis = (table.columns.len() > MANEUVER_HEADER.len()).then(|| {
+        table.header.truncate(MANEUVER_HEADER.len());
+        let rest = table.columns.split_off(MANEUVER_HEADER.len());
+        <[Vec<f64>; 9]>::try_from(rest).expect("the header check leaves nine chassis columns")
+    });
+    Ok(ManeuverFile { table, chassis })
 }
 
 /// The first non-finite value of a maneuver's hub loads and rack command,
@@ -109,16 +160,18 @@ impl Table {
 /// column is `time`, it must start at 0 and advance by [`SAMPLE_TIME`]
 /// (within 1e-9 s) on every row. Every cell must be a finite number.
 pub fn read_csv(path: &Path, expected: &[&str]) -> Result<Table, DataError> {
-    read(path, Some(expected))
+    read(path, &[expected])
 }
 
 /// [`read_csv`] for any header (e.g. a targets file whose columns are
 /// picked by name); the same number and `time` checks apply.
 pub fn read_csv_any(path: &Path) -> Result<Table, DataError> {
-    read(path, None)
+    read(path, &[])
 }
 
-fn read(path: &Path, expected: Option<&[&str]>) -> Result<Table, DataError> {
+/// The reader behind [`read_csv`], [`read_csv_any`] and [`read_maneuver`]:
+/// the header must be one of `accepted` (any header if that is empty).
+fn read(path: &Path, accepted: &[&[&str]]) -> Result<Table, DataError> {
     let io = |source| DataError::Io {
         path: path.to_path_buf(),
         source,
@@ -138,11 +191,13 @@ fn read(path: &Path, expected: Option<&[&str]>) -> Result<Table, DataError> {
         .split(',')
         .map(|s| s.trim().to_string())
         .collect();
-    if let Some(expected) = expected.filter(|e| header != *e) {
+    if !accepted.is_empty() && !accepted.iter().any(|a| header == *a) {
+        let expected: Vec<String> = accepted.iter().map(|a| a.join(",")).collect();
         return Err(DataError::Header {
             path: path.to_path_buf(),
             found: header.join(","),
-            expected: expected.join(","),
+            // inside the message's backticks: `a` or `b`
+            expected: expected.join("` or `"),
         });
     }
     let timed = header.first().map(String::as_str) == Some("time");
@@ -303,5 +358,44 @@ mod tests {
         std::fs::write(&p, "time,x\n0,1,2\n").unwrap();
         let e = read_csv(&p, &["time", "x"]).unwrap_err().to_string();
         assert!(e.contains(":2: 3 fields"), "{e}");
+    }
+
+    #[test]
+    fn maneuver_reader_takes_either_header_and_names_faults_in_chassis_columns() {
+        let p = tmp("chassis.csv");
+        let t = [0.0, SAMPLE_TIME];
+        let hub: [Vec<f64>; 6] = std::array::from_fn(|c| vec![c as f64, 0.5]);
+        let chassis: [Vec<f64>; 9] = std::array::from_fn(|c| vec![-(c as f64), 1e-7]);
+        write_maneuver(&p, &t, &hub, &[0.0, 1e-3], Some(&chassis)).unwrap();
+        let back = read_maneuver(&p).unwrap();
+        assert_eq!(back.table.header, MANEUVER_HEADER);
+        assert_eq!(back.table.column("F_wc_z").unwrap(), [2.0, 0.5]);
+        assert_eq!(back.chassis, Some(chassis));
+
+        // A misspelt, a missing and a surplus chassis column: refused at
+        // line 1, naming both headers it would take.
+        let text = std::fs::read_to_string(&p).unwrap();
+        let rows = &text[text.find('\n').unwrap()..];
+        let good = MANEUVER_HEADER.join(",") + "," + &CHASSIS_MOTION_HEADER.join(",");
+        for header in [
+            good.replace("dw_ch_y", "dw_ch_Y"),
+            good.replace(",dw_ch_z", ""),
+            good.clone() + ",extra",
+        ] {
+            std::fs::write(&p, header.clone() + rows).unwrap();
+            let e = read_maneuver(&p).unwrap_err().to_string();
+            assert!(
+                e.contains("chassis.csv:1: header") && e.contains(&format!("`{good}`")),
+                "{e}"
+            );
+        }
+
+        std::fs::write(
+            &p,
+            good.clone() + rows.replacen("1e-7\n", "x\n", 1).as_str(),
+        )
+        .unwrap();
+        let e = read_maneuver(&p).unwrap_err().to_string();
+        assert!(e.contains("chassis.csv:3: column 17 (`dw_ch_z`)"), "{e}");
     }
 }

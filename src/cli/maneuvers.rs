@@ -25,6 +25,11 @@ pub struct Args {
     /// (not steered, `s_rack` 0)
     #[arg(long, value_enum, default_value_t = Axle::Front)]
     pub axle: Axle,
+    /// Append the chassis motion (f_ch, w_ch, dw_ch in chassis axes, the
+    /// corner FMUs' inputs) after `s_rack`; without it the files are the
+    /// hub-load files of record
+    #[arg(long)]
+    pub chassis_motion: bool,
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
@@ -57,9 +62,12 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         .map(|name| {
             let m = maneuvers::generate(name, args.seed)
                 .with_context(|| format!("generating {name}"))?;
-            let csv = m
-                .write_csv(&args.out, args.axle)
-                .with_context(|| format!("writing {name}"))?;
+            let csv = if args.chassis_motion {
+                m.write_csv_with_chassis_motion(&args.out, args.axle)
+            } else {
+                m.write_csv(&args.out, args.axle)
+            }
+            .with_context(|| format!("writing {name}"))?;
             if !args.no_plots && font.is_ok() {
                 let png = args.out.join(format!("{name}.png"));
                 maneuvers::plots::plot(&m, &png)

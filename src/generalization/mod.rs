@@ -203,7 +203,7 @@ impl Event {
     /// Write `<dir>/<name>.csv` (the maneuver layout) and return its path.
     pub fn write_csv(&self, dir: &Path) -> Result<PathBuf, SuiteError> {
         let path = dir.join(format!("{}.csv", self.name));
-        write_maneuver(&path, &self.time, &self.hub, &self.s_rack)?;
+        write_maneuver(&path, &self.time, &self.hub, &self.s_rack, None)?;
         Ok(path)
     }
 }

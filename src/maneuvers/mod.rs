@@ -6,8 +6,11 @@
 //! suspension is a wheel-rate spring and damper per corner.
 //!
 //! Entry point: [`generate`] runs one event; [`Maneuver::write_csv`] writes
-//! `<dir>/<name>.csv` with [`crate::data::MANEUVER_HEADER`].
+//! `<dir>/<name>.csv` with [`crate::data::MANEUVER_HEADER`], and
+//! [`Maneuver::write_csv_with_chassis_motion`] adds the chassis motion
+//! ([`crate::data::CHASSIS_MOTION_HEADER`], see [`chassis`]).
 
+pub mod chassis;
 pub mod driver;
 pub mod events;
 pub mod filter;
@@ -24,7 +27,7 @@ pub mod vehicle;
 pub use events::EVENTS;
 pub use sim::Record;
 
-use crate::data::{first_non_finite, write_maneuver, DataError};
+use crate::data::{first_non_finite, write_maneuver, DataError, CHASSIS_MOTION_HEADER};
 use std::path::{Path, PathBuf};
 
 /// [-] default seed of the road profile
@@ -77,10 +80,23 @@ pub fn generate_scaled(
     })
 }
 
-/// Refuse a record with a non-finite load or rack value, naming where.
+/// Refuse a record with a non-finite load, rack or chassis-motion value,
+/// naming where.
 fn check_finite(name: &str, r: &Record) -> Result<(), ManeuverError> {
-    let first =
-        first_non_finite(&r.hub_fl, &r.s_rack).or_else(|| first_non_finite(&r.hub_rl, &r.s_rack));
+    let chassis = || {
+        r.chassis
+            .iter()
+            .zip(CHASSIS_MOTION_HEADER)
+            .find_map(|(column, channel)| {
+                column
+                    .iter()
+                    .position(|v| !v.is_finite())
+                    .map(|i| (i, channel))
+            })
+    };
+    let first = first_non_finite(&r.hub_fl, &r.s_rack)
+        .or_else(|| first_non_finite(&r.hub_rl, &r.s_rack))
+        .or_else(chassis);
     match first {
         Some((i, channel)) => Err(ManeuverError::Diverged {
             name: name.to_string(),
@@ -108,11 +124,34 @@ impl Maneuver {
     /// Write `<dir>/<name>.csv` with the hub loads of `axle`'s left corner
     /// and return its path.
     pub fn write_csv(&self, dir: &Path, axle: Axle) -> Result<PathBuf, ManeuverError> {
+        self.write(dir, axle, None)
+    }
+
+    /// [`Self::write_csv`] with the chassis motion appended after `s_rack`
+    /// (the same for either axle: both corners' geometries sit in the one
+    /// chassis frame).
+    pub fn write_csv_with_chassis_motion(
+        &self,
+        dir: &Path,
+        axle: Axle,
+    ) -> Result<PathBuf, ManeuverError> {
+        self.write(dir, axle, Some(&self.record.chassis))
+    }
+
+    fn write(
+        &self,
+        dir: &Path,
+        axle: Axle,
+        chassis: Option<&[Vec<f64>; 9]>,
+    ) -> Result<PathBuf, ManeuverError> {
         let path = dir.join(format!("{}.csv", self.name));
         let r = &self.record;
         match axle {
-            Axle::Front => write_maneuver(&path, &r.time, &r.hub_fl, &r.s_rack)?,
-            Axle::Rear => write_maneuver(&path, &r.time, &r.hub_rl, &vec![0.0; r.time.len()])?,
+            Axle::Front => write_maneuver(&path, &r.time, &r.hub_fl, &r.s_rack, chassis)?,
+            Axle::Rear => {
+                let s_rack = vec![0.0; r.time.len()];
+                write_maneuver(&path, &r.time, &r.hub_rl, &s_rack, chassis)?
+            }
         }
         Ok(path)
     }

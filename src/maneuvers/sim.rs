@@ -1,7 +1,8 @@
 //! The event loop: vehicle, driver and road stepped together at 1 ms (RK4
-//! sub-steps inside), recording the hub loads of both front wheels and the
-//! trace for plots.
+//! sub-steps inside), recording the hub loads of both front wheels, the
+//! chassis motion and the trace for plots.
 
+use super::chassis::chassis_motion;
 use super::driver::{Driver, Sensed};
 use super::filter::{ramp_in, LowPass};
 use super::hub::{hub_loads, HubLoads};
@@ -53,6 +54,12 @@ pub struct Record {
     pub hub_rl: [Vec<f64>; 6],
     /// [m] rack command
     pub s_rack: Vec<f64>,
+    /// chassis-frame motion `f_ch`, `w_ch`, `dw_ch` (the order of
+    /// [`crate::data::CHASSIS_MOTION_HEADER`]) from the state and its
+    /// derivative at the sample ([`chassis_motion`]). Neither filtered nor
+    /// ramped in: it is the body's exact motion, and a ramped specific
+    /// force would be a car in partial free fall.
+    pub chassis: [Vec<f64>; 9],
     /// [m] CG path
     pub x: Vec<f64>,
     pub y: Vec<f64>,
@@ -95,7 +102,7 @@ pub fn run(plan: Plan, vehicle: &Vehicle) -> Record {
     let mut lp_fr = [LowPass::new(SAMPLE_TIME); 6];
     let mut lp_rl = [LowPass::new(SAMPLE_TIME); 6];
     let mut frame = road_frame(&path, 0);
-    let (_, mut snap) = vehicle.derivatives(&st, &Inputs::default(), &road, &frame);
+    let (mut deriv, mut snap) = vehicle.derivatives(&st, &Inputs::default(), &road, &frame);
     let mut k: u64 = 0;
     loop {
         // k / 1000 is the double nearest to the sample time, so the CSV
@@ -121,6 +128,7 @@ pub fn run(plan: Plan, vehicle: &Vehicle) -> Record {
             t,
             &st,
             &snap,
+            &chassis_motion(vehicle, &st, &deriv),
             &inputs,
             &mut [&mut lp_fl, &mut lp_fr, &mut lp_rl],
             driver.index,
@@ -142,7 +150,7 @@ pub fn run(plan: Plan, vehicle: &Vehicle) -> Record {
         for _ in 0..substeps {
             vehicle.rk4(&mut st, &inputs, &road, &frame, h);
         }
-        snap = vehicle.derivatives(&st, &inputs, &road, &frame).1;
+        (deriv, snap) = vehicle.derivatives(&st, &inputs, &road, &frame);
         k += 1;
     }
     rec
@@ -169,6 +177,7 @@ fn record(
     t: f64,
     st: &super::vehicle::State,
     snap: &Snapshot,
+    chassis: &[f64; 9],
     inputs: &Inputs,
     [lp_fl, lp_fr, lp_rl]: &mut [&mut [LowPass; 6]; 3],
     index: usize,
@@ -185,6 +194,9 @@ fn record(
     let (x, y) = states::position(st);
     rec.time.push(t);
     rec.s_rack.push(inputs.s_rack);
+    for (column, value) in rec.chassis.iter_mut().zip(chassis) {
+        column.push(*value);
+    }
     rec.x.push(x);
     rec.y.push(y);
     rec.psi.push(states::yaw(st));

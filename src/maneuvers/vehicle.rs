@@ -145,15 +145,18 @@ pub const N_STATES: usize = 35;
 /// slip angles; 32 s_rack [m], 33 its rate; 34 travelled distance [m].
 pub type State = [f64; N_STATES];
 
-const U: usize = 3;
-const V: usize = 4;
-const R: usize = 5;
-const ZB: usize = 6;
-const WB: usize = 7;
-const PHI: usize = 8;
-const P: usize = 9;
-const THETA: usize = 10;
-const Q: usize = 11;
+// The body's states are visible to `chassis`, which turns them into the
+// chassis-frame motion.
+pub(super) const PSI: usize = 2;
+pub(super) const U: usize = 3;
+pub(super) const V: usize = 4;
+pub(super) const R: usize = 5;
+pub(super) const ZB: usize = 6;
+pub(super) const WB: usize = 7;
+pub(super) const PHI: usize = 8;
+pub(super) const P: usize = 9;
+pub(super) const THETA: usize = 10;
+pub(super) const Q: usize = 11;
 const ZU: usize = 12;
 const WU: usize = 16;
 const OMEGA: usize = 20;
@@ -276,6 +279,15 @@ impl Vehicle {
         }
     }
 
+    /// Where the chassis origin sits on the sprung body, as
+    /// `(x_pivot, x_origin)` [m]: the roll/pitch pivot (on the ground below
+    /// the sprung CG, the point the roll and pitch equations take moments
+    /// about) from the total CG, and the origin (front-axle centre on the
+    /// ground) from that pivot, both along the vehicle's x at design.
+    pub(super) fn chassis_origin(&self) -> (f64, f64) {
+        (self.x_s, self.x[FL] - self.x_s)
+    }
+
     /// [N] static vertical tyre loads (FL, FR, RL, RR).
     pub fn static_loads(&self) -> [f64; 4] {
         self.f_z0
@@ -290,7 +302,7 @@ impl Vehicle {
         let mut s = [0.0; N_STATES];
         s[0] = x;
         s[1] = y;
-        s[2] = psi;
+        s[PSI] = psi;
         s[U] = speed;
         let lift = 0.5 * p.rho * p.cl_a * speed * speed;
         let per_wheel = [
@@ -326,7 +338,7 @@ impl Vehicle {
         let p = &self.p;
         let mut d = [0.0; N_STATES];
         let (u, v, r) = (st[U], st[V], st[R]);
-        let (cpsi, spsi) = (st[2].cos(), st[2].sin());
+        let (cpsi, spsi) = (st[PSI].cos(), st[PSI].sin());
 
         // Steering: rack actuator, road-wheel angles from the T2 map.
         let wn = 2.0 * std::f64::consts::PI * p.rack_hz;
@@ -490,7 +502,7 @@ pub mod states {
     }
     /// [rad] yaw angle
     pub fn yaw(s: &State) -> f64 {
-        s[2]
+        s[PSI]
     }
     /// [m/s] forward speed
     pub fn speed(s: &State) -> f64 {

@@ -426,6 +426,8 @@ fn hub_loads(run: &Run, split: &Split, seed: u64, axle: Axle) -> anyhow::Result<
                 only: None,
                 no_plots: true,
                 axle,
+                // the training data: the hub-load files of record
+                chassis_motion: false,
             })
         },
     )
