@@ -176,6 +176,37 @@ const SUSPENSION_VARIABLES: [Variable; 24] = concat(
     ],
 );
 
+/// Which chassis-motion inputs reach the networks (as the load they put on
+/// the mechanism, `PoseMap::chassis_load`). The FMU passes them all; the
+/// others are the ablation's rows (weights/REPORT.md). The loads on the
+/// chassis always see the whole motion.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ChassisChannels {
+    /// None: the networks see the hub inputs alone, as on a resting chassis.
+    None,
+    /// `f_ch_z` alone (heave), the rest at rest.
+    Heave,
+    /// All nine.
+    #[default]
+    All,
+}
+
+impl ChassisChannels {
+    /// The part of the chassis motion `cm` these channels pass; the rest
+    /// as on a chassis at rest under `gravity`.
+    fn pass(self, cm: ChassisMotion, gravity: Vector3<f64>) -> ChassisMotion {
+        let rest = ChassisMotion::at_rest(gravity);
+        match self {
+            ChassisChannels::None => rest,
+            ChassisChannels::Heave => ChassisMotion {
+                f: Vector3::new(rest.f.x, rest.f.y, cm.f.z),
+                ..rest
+            },
+            ChassisChannels::All => cm,
+        }
+    }
+}
+
 /// The chassis motion among the FMU inputs (`INPUT_NAMES` order).
 fn chassis_motion(u: &[f64; N_INPUTS]) -> ChassisMotion {
     ChassisMotion::from_array(u[N_HUB..].try_into().expect("nine chassis inputs"))
@@ -264,6 +295,8 @@ pub struct NarxFmu {
     cells: Arc<InputCells>,
     /// The corner the instance reports; inside it is the left one.
     side: Side,
+    /// The chassis motion the networks see.
+    channels: ChassisChannels,
     /// False: `s_rack` is ignored (a toe link fixed to the chassis).
     steered: bool,
     /// F_wc [N], M_wc [N m] in frame C, s_rack [m], f_ch [m/s2], w_ch
@@ -316,6 +349,7 @@ impl NarxFmu {
         Ok(NarxFmu {
             nets,
             side,
+            channels: ChassisChannels::All,
             steered: susp.steered,
             pose: PoseMap::new(susp),
             cells,
@@ -326,6 +360,13 @@ impl NarxFmu {
             in_envelope: true,
             pending_warning: None,
         })
+    }
+
+    /// This instance with only `channels` of the chassis motion reaching
+    /// the networks (the ablation of weights/REPORT.md).
+    pub fn with_chassis_channels(mut self, channels: ChassisChannels) -> Self {
+        self.channels = channels;
+        self
     }
 
     /// The inputs as the left corner inside sees them: mirrored for a right
@@ -342,7 +383,8 @@ impl NarxFmu {
     /// motion's generalized force added to `F_wc_z` (`PoseMap::chassis_load`).
     fn network_inputs(&self, u: &[f64; N_INPUTS]) -> [f64; N_INPUTS] {
         let mut seen = *u;
-        seen[SLOT_F_WC_Z] += self.pose.chassis_load(&chassis_motion(u));
+        let cm = self.channels.pass(chassis_motion(u), self.pose.gravity());
+        seen[SLOT_F_WC_Z] += self.pose.chassis_load(&cm);
         seen
     }
 

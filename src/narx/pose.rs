@@ -179,6 +179,11 @@ impl PoseMap {
         self.past = None;
     }
 
+    /// [m/s2] The suspension file's gravity vector.
+    pub fn gravity(&self) -> Vector3<f64> {
+        self.susp.gravity
+    }
+
     /// Whether `q` lies in the range where the loops close.
     pub fn in_range(&self, q: f64) -> bool {
         (self.q_range.0..=self.q_range.1).contains(&q)
