@@ -413,7 +413,7 @@ pub unsafe fn set_real<M: Model>(
         let (vrs, vals) = unsafe { set_args(vr, nvr, value) }?;
         let state = inst.core.state;
         for (&r, &v) in vrs.iter().zip(vals) {
-            values::check_real(M::VARIABLES, state, r, v)?;
+            values::check_real(M::VARIABLES, &M::REAL_INDEX, state, r, v)?;
         }
         for (&r, &v) in vrs.iter().zip(vals) {
             inst.core.model.set_real(r, v)?;

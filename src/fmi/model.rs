@@ -145,6 +145,27 @@ pub const fn concat<T: Copy, const A: usize, const B: usize, const C: usize>(
     out
 }
 
+/// Real value references up to this one are found by [`Model::REAL_INDEX`].
+pub const REAL_INDEX_LEN: usize = 128;
+
+/// Marks a Real value reference with no row in [`real_index`].
+pub const NO_ROW: u16 = u16::MAX;
+
+/// The row of `table` holding each Real value reference below
+/// [`REAL_INDEX_LEN`] ([`NO_ROW`] where none does).
+pub const fn real_index(table: &[Variable]) -> [u16; REAL_INDEX_LEN] {
+    let mut index = [NO_ROW; REAL_INDEX_LEN];
+    let mut i = 0;
+    while i < table.len() {
+        let v = &table[i];
+        if matches!(v.ty, VarType::Real) && (v.vr as usize) < REAL_INDEX_LEN {
+            index[v.vr as usize] = i as u16;
+        }
+        i += 1;
+    }
+    index
+}
+
 /// A unit used by a model's variables, with its SI base-unit exponents for
 /// `<UnitDefinitions>` (kg, m, s, A, K, mol, cd, rad).
 #[derive(Debug, Clone, Copy)]
@@ -259,6 +280,12 @@ pub trait Model: Sized + Send + Clone + 'static {
     const SAMPLE_TIME: f64 = 1e-3;
     const KIND: Kind;
     const VARIABLES: &'static [Variable];
+    /// The table row of each Real value reference below
+    /// [`REAL_INDEX_LEN`], built at compile time from [`Model::VARIABLES`]:
+    /// `fmi2SetReal` finds every input in one lookup whatever the table's
+    /// order (a scan per chassis input of WishboneNarx was a twentieth of
+    /// its cycle).
+    const REAL_INDEX: [u16; REAL_INDEX_LEN] = real_index(Self::VARIABLES);
     const UNITS: &'static [Unit];
     /// Files the model reads from `resources/` (the packager copies them,
     /// and refuses to build when one is missing or [`Model::instantiate`]

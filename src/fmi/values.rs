@@ -4,7 +4,7 @@
 
 use thiserror::Error;
 
-use super::model::{Causality, Initial, VarType, Variability, Variable};
+use super::model::{Causality, Initial, VarType, Variability, Variable, NO_ROW, REAL_INDEX_LEN};
 use super::state::State;
 
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -84,13 +84,19 @@ pub fn check_settable(v: &Variable, state: State) -> Result<(), ValueError> {
 }
 
 /// Check one Real before anything is applied: known, settable, finite.
+/// `index` is the table's [`crate::fmi::model::Model::REAL_INDEX`].
 pub fn check_real(
     table: &'static [Variable],
+    index: &[u16; REAL_INDEX_LEN],
     state: State,
     vr: u32,
     value: f64,
 ) -> Result<(), ValueError> {
-    let v = find(table, VarType::Real, vr)?;
+    let row = index.get(vr as usize).copied().unwrap_or(NO_ROW);
+    let v = match table.get(row as usize) {
+        Some(v) => v,
+        None => find(table, VarType::Real, vr)?,
+    };
     check_settable(v, state)?;
     if !value.is_finite() {
         return Err(ValueError::NotFinite {

@@ -17,7 +17,7 @@
 //! with `"steered": false` a corner whose toe link is fixed to the chassis:
 //! `s_rack` is ignored and the rack states stay 0.
 
-use std::cell::Cell;
+use std::cell::OnceCell;
 use std::path::Path;
 use std::sync::Arc;
 
@@ -320,8 +320,9 @@ pub struct PhysicsFmu {
     inputs: [f64; N_INPUTS],
     state: State,
     /// Lazily computed outputs (cleared whenever state, inputs or
-    /// parameters change), so reading 16 outputs costs one evaluation.
-    cache: Cell<Option<Snapshot>>,
+    /// parameters change), so reading 40 outputs costs one evaluation and
+    /// each read borrows them (a copy per read was a fifth of a cycle).
+    cache: OnceCell<Snapshot>,
 }
 
 impl PhysicsFmu {
@@ -339,7 +340,7 @@ impl PhysicsFmu {
             susp: Arc::new(susp),
             fingerprint,
             state: State::default(),
-            cache: Cell::new(None),
+            cache: OnceCell::new(),
         }
     }
 
@@ -360,7 +361,7 @@ impl PhysicsFmu {
         }
     }
 
-    fn snapshot(&self) -> Result<Snapshot, ModelError> {
+    fn snapshot(&self) -> Result<&Snapshot, ModelError> {
         if let Some(s) = self.cache.get() {
             return Ok(s);
         }
@@ -371,8 +372,7 @@ impl PhysicsFmu {
             chassis: chassis_load_values(&chassis_loads(&self.susp, &ev.kinetic())),
             derivative: [self.state.phi_dot, ev.phi_ddot, self.state.s_dot, ev.s_ddot],
         };
-        self.cache.set(Some(snap));
-        Ok(snap)
+        Ok(self.cache.get_or_init(|| snap))
     }
 
     /// A physics failure at the current state: the range message when the
@@ -425,7 +425,7 @@ impl Model for PhysicsFmu {
         self.sd = SpringDamper::of(&self.susp);
         self.inputs = input_starts(&self.susp);
         self.state = State::default();
-        self.cache.set(None);
+        self.cache = OnceCell::new();
     }
 
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), ModelError> {
@@ -472,7 +472,7 @@ impl Model for PhysicsFmu {
                 })
             }
         }
-        self.cache.set(None);
+        self.cache = OnceCell::new();
         Ok(())
     }
 
@@ -509,14 +509,14 @@ impl Model for PhysicsFmu {
             s: u.s_rack,
             s_dot: 0.0,
         };
-        self.cache.set(None);
+        self.cache = OnceCell::new();
         Ok(())
     }
 
     fn step(&mut self, dt: f64) -> Result<(), ModelError> {
         self.state = integrator::step_by(&self.susp, &self.sd, &self.state, &self.loads(), dt)
             .map_err(|e| self.physics_fault(e))?;
-        self.cache.set(None);
+        self.cache = OnceCell::new();
         Ok(())
     }
 
@@ -548,7 +548,7 @@ impl Model for PhysicsFmu {
             (0.0, 0.0)
         };
         self.state = State::from_array([x[0], x[1], s, s_dot]);
-        self.cache.set(None);
+        self.cache = OnceCell::new();
         Ok(())
     }
 
@@ -598,7 +598,7 @@ impl Model for PhysicsFmu {
             c_d: sd[1],
             l_0: sd[2],
         };
-        self.cache.set(None);
+        self.cache = OnceCell::new();
         Ok(())
     }
 }
