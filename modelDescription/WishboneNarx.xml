@@ -2,8 +2,8 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="WishboneNarx"
-  guid="{63a05451-c877-5200-a7d7-843887116d85}"
-  description="Closed-loop NARX surrogate of the front-left double-wishbone suspension (chassis fixed), with the outputs of WishbonePhysics: one network for the wheel-centre acceleration a_wc and one for the LCA angle q_lca, trained with Bayesian-regularised Levenberg-Marquardt on the physics model (WishbonePhysics); r_wc, l_sd, toe and camber from q_lca and the rack travel through the exact kinematics, v_wc from its rate, the strut force on the lower control arm F_lcas from the spring/damper/stop law. Sampled at 1 ms; delay states start at the network equilibrium for the initial inputs. Weights from resources/a_wc.json and resources/q_lca.json, geometry from resources/suspension.json."
+  guid="{7745606d-4ec7-5699-8631-3ae538a9971d}"
+  description="Closed-loop NARX surrogate of the front-left double-wishbone suspension on a moving chassis, with the inputs and outputs of WishbonePhysics: one network for the wheel-centre acceleration a_wc and one for the LCA angle q_lca, trained with Bayesian-regularised Levenberg-Marquardt on the physics model (WishbonePhysics); r_wc, l_sd, toe and camber from q_lca and the rack travel through the exact kinematics, v_wc from its rate, the strut force on the lower control arm F_lcas from the spring/damper/stop law, the wrench on the chassis and the joint reactions from the bodies&apos; Newton-Euler equations at that state; the chassis motion reaches the networks as the hub load with its generalized force. Sampled at 1 ms; delay states start at the network equilibrium for the initial inputs. Weights from resources/a_wc.json and resources/q_lca.json, geometry from resources/suspension.json."
   generationTool="Wishbone 0.1.0"
   variableNamingConvention="flat"
   numberOfEventIndicators="0">

@@ -2,8 +2,8 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="WishbonePhysics"
-  guid="{67868ae1-9971-53bd-ad65-0020be241040}"
-  description="Rigid multibody model of a front-left double-wishbone suspension (chassis fixed, gravity on): LCA angle as the generalized coordinate, closed-form loop closure, Kane&apos;s equation with the mass and inertia of carrier, UCA, LCA, tie rod and rack, linear spring/damper with bump and rebound stops, 30 Hz rack actuator, RK4 at 1 ms. Hub loads in the wheel-carrier frame; outputs in the chassis frame (ISO 8855). Starts at static equilibrium for the initial inputs. Geometry from resources/suspension.json. Model Exchange under a fixed-step explicit Euler solver: stable up to a 0.01 s step, accurate at 0.001 s (the DefaultExperiment stepSize)."
+  guid="{46d661b3-7dff-5c98-8d61-c788bde6957f}"
+  description="Rigid multibody model of a front-left double-wishbone suspension on a moving chassis: LCA angle as the generalized coordinate, closed-form loop closure, Kane&apos;s equation with the mass and inertia of carrier, UCA, LCA, tie rod and rack in the chassis frame&apos;s motion (inputs f_ch, w_ch, dw_ch; at their start values a chassis at rest under gravity), linear spring/damper with bump and rebound stops, 30 Hz rack actuator, RK4 at 1 ms. Hub loads in the wheel-carrier frame; outputs in the chassis frame (ISO 8855), relative to the chassis: the wheel&apos;s pose and motion, and the corner&apos;s wrench on the chassis with every chassis-side joint&apos;s reaction from the bodies&apos; Newton-Euler equations. Starts at static equilibrium for the initial inputs. Geometry from resources/suspension.json. Model Exchange under a fixed-step explicit Euler solver: stable up to a 0.01 s step, accurate at 0.001 s (the DefaultExperiment stepSize)."
   generationTool="Wishbone 0.1.0"
   variableNamingConvention="flat"
   numberOfEventIndicators="0">

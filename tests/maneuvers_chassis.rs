@@ -238,7 +238,7 @@ fn chassis_columns_round_trip_bit_for_bit_after_the_hub_columns_of_record() {
             );
             assert_eq!(y[x.len()..].matches(',').count(), 9);
         }
-        // The strict 8-column reader (training, reference) refuses it.
+        // The strict 8-column reader (training) refuses it.
         let e = read_csv(&with, &MANEUVER_HEADER).unwrap_err().to_string();
         assert!(e.contains("step_steer_1.csv:1: header"), "{e}");
     }

@@ -82,6 +82,68 @@ fn targets_follow_the_fmu_model_row_by_row() {
     assert!(targets.column("a_wc_z").unwrap()[0].abs() < 1e-6);
 }
 
+/// On a moving chassis the targets are the FMU's with the chassis inputs
+/// set row by row; a chassis at rest gives the chassis-fixed targets' bits.
+#[test]
+fn targets_on_a_moving_chassis_follow_the_fmu_model() {
+    let man = maneuver(800);
+    let n = man.len();
+    let at_rest: [Vec<f64>; 9] = std::array::from_fn(|c| vec![if c == 2 { 9.81 } else { 0.0 }; n]);
+    assert_eq!(
+        reference::simulate_with(
+            &Suspension::default_front_left(),
+            &man,
+            Some(&at_rest),
+            |_| {}
+        )
+        .unwrap(),
+        reference::simulate(&man).unwrap()
+    );
+    let moving: [Vec<f64>; 9] = std::array::from_fn(|c| {
+        (0..n)
+            .map(|k| {
+                let s = (k as f64 * 1e-3 * (1.0 + c as f64)).sin();
+                if c == 2 {
+                    9.81 + 2.0 * s
+                } else {
+                    0.5 * s
+                }
+            })
+            .collect()
+    });
+    let susp = Suspension::default_front_left();
+    let targets = reference::simulate_with(&susp, &man, Some(&moving), |_| {}).unwrap();
+    let mut fmu = PhysicsFmu::new(susp);
+    let set = |fmu: &mut PhysicsFmu, k: usize| {
+        for (i, col) in man.columns[1..].iter().enumerate() {
+            fmu.set_real(i as u32, col[k]).unwrap();
+        }
+        for (c, col) in moving.iter().enumerate() {
+            fmu.set_real(34 + c as u32, col[k]).unwrap();
+        }
+    };
+    set(&mut fmu, 0);
+    fmu.initialize().unwrap();
+    for k in 0..n {
+        for (j, name) in OUTPUT_NAMES.iter().enumerate() {
+            let v = fmu.get_real(7 + j as u32).unwrap();
+            assert_eq!(targets.column(name).unwrap()[k], v, "{name} at row {k}");
+        }
+        set(&mut fmu, k);
+        fmu.step(PhysicsFmu::SAMPLE_TIME).unwrap();
+    }
+    let short: [Vec<f64>; 9] = std::array::from_fn(|_| vec![0.0; 3]);
+    let e = reference::simulate_with(
+        &Suspension::default_front_left(),
+        &man,
+        Some(&short),
+        |_| {},
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("3 chassis-motion rows for 800"), "{e}");
+}
+
 #[test]
 fn a_table_without_an_input_column_is_refused_by_name() {
     let mut man = maneuver(10);

@@ -50,15 +50,18 @@ pub fn run(args: ReferenceArgs) -> anyhow::Result<()> {
 
 /// Simulate one maneuver file and write its targets file.
 fn one(susp: &Suspension, maneuver: &Path, out: &Path) -> anyhow::Result<()> {
-    let table = data::read_csv(maneuver, &data::MANEUVER_HEADER)?;
+    let file = data::read_maneuver(maneuver)?;
+    let table = file.table;
     let bar = ProgressBar::new(table.len() as u64).with_style(
         ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} ms ({eta})")
             .context("progress bar template")?
             .progress_chars("=> "),
     );
     bar.set_message(format!("reference {}", maneuver.display()));
-    let targets = reference::simulate_with(susp, &table, |done| bar.set_position(done as u64))
-        .with_context(|| format!("simulating {}", maneuver.display()))?;
+    let chassis = file.chassis.as_ref();
+    let targets =
+        reference::simulate_with(susp, &table, chassis, |done| bar.set_position(done as u64))
+            .with_context(|| format!("simulating {}", maneuver.display()))?;
     bar.finish_and_clear();
     let header: Vec<&str> = targets.header.iter().map(String::as_str).collect();
     let columns: Vec<&[f64]> = targets.columns.iter().map(Vec::as_slice).collect();

@@ -398,11 +398,14 @@ const STATE_FIELDS: usize = 4 + N_INPUTS + 3;
 impl Model for PhysicsFmu {
     const MODEL_IDENTIFIER: &'static str = "WishbonePhysics";
     const DESCRIPTION: &'static str = "Rigid multibody model of a front-left double-wishbone suspension \
-        (chassis fixed, gravity on): LCA angle as the generalized coordinate, closed-form loop closure, \
-        Kane's equation with the mass and inertia of carrier, UCA, LCA, tie rod and rack, linear \
-        spring/damper with bump and rebound stops, 30 Hz rack actuator, RK4 at 1 ms. Hub loads in the \
-        wheel-carrier frame; outputs in the chassis frame (ISO 8855). Starts at static equilibrium for \
-        the initial inputs. Geometry from resources/suspension.json. Model Exchange under a \
+        on a moving chassis: LCA angle as the generalized coordinate, closed-form loop closure, \
+        Kane's equation with the mass and inertia of carrier, UCA, LCA, tie rod and rack in the \
+        chassis frame's motion (inputs f_ch, w_ch, dw_ch; at their start values a chassis at rest \
+        under gravity), linear spring/damper with bump and rebound stops, 30 Hz rack actuator, RK4 at \
+        1 ms. Hub loads in the wheel-carrier frame; outputs in the chassis frame (ISO 8855), relative \
+        to the chassis: the wheel's pose and motion, and the corner's wrench on the chassis with every \
+        chassis-side joint's reaction from the bodies' Newton-Euler equations. Starts at static \
+        equilibrium for the initial inputs. Geometry from resources/suspension.json. Model Exchange under a \
         fixed-step explicit Euler solver: stable up to a 0.01 s step, accurate at 0.001 s (the \
         DefaultExperiment stepSize).";
     const KIND: Kind = Kind::Continuous { n_states: 4 };

@@ -5,9 +5,13 @@
 //! and the inputs of row k (the accelerations feel those inputs directly);
 //! the state then advances over `[t_k, t_k+1)` with row k's inputs held.
 //! The run starts at the static equilibrium for row 0's inputs, as the FMU.
+//! A maneuver with the chassis motion (`data::read_maneuver`) moves the
+//! chassis as the FMU's `f_ch`, `w_ch`, `dw_ch` inputs do; without it the
+//! chassis is at rest.
 
 use super::dynamics::{evaluate, Inputs, LoadFrame, SpringDamper, State};
 use super::error::PhysicsError;
+use super::frame::ChassisMotion;
 use super::integrator;
 use super::outputs::{Outputs, OUTPUT_NAMES};
 use super::params::Suspension;
@@ -21,14 +25,17 @@ pub fn targets_header() -> Vec<&'static str> {
 
 /// Simulate the default suspension through a maneuver table.
 pub fn simulate(maneuver: &Table) -> Result<Table, PhysicsError> {
-    simulate_with(&Suspension::default_front_left(), maneuver, |_| {})
+    simulate_with(&Suspension::default_front_left(), maneuver, None, |_| {})
 }
 
-/// Simulate `susp` through `maneuver` (header [`MANEUVER_HEADER`]),
-/// calling `progress(rows_done)` every 1000 rows.
+/// Simulate `susp` through `maneuver` (header [`MANEUVER_HEADER`]) on a
+/// chassis moving as `chassis` says (`f_ch`, `w_ch`, `dw_ch` columns, the
+/// maneuver's length; `None`: at rest), calling `progress(rows_done)` every
+/// 1000 rows.
 pub fn simulate_with(
     susp: &Suspension,
     maneuver: &Table,
+    chassis: Option<&[Vec<f64>; 9]>,
     mut progress: impl FnMut(usize),
 ) -> Result<Table, PhysicsError> {
     let cols: Vec<&[f64]> = MANEUVER_HEADER
@@ -43,8 +50,14 @@ pub fn simulate_with(
     if n == 0 {
         return Err(PhysicsError::Maneuver("no rows".into()));
     }
+    if let Some(c) = chassis.filter(|c| c.iter().any(|col| col.len() != n)) {
+        return Err(PhysicsError::Maneuver(format!(
+            "{} chassis-motion rows for {n} maneuver rows",
+            c[0].len()
+        )));
+    }
     let inputs = |k: usize| Inputs {
-        chassis: None,
+        chassis: chassis.map(|c| ChassisMotion::from_array(&std::array::from_fn(|i| c[i][k]))),
         force: [cols[1][k], cols[2][k], cols[3][k]].into(),
         moment: [cols[4][k], cols[5][k], cols[6][k]].into(),
         frame: LoadFrame::Carrier,
