@@ -189,7 +189,7 @@ fn energy_budget_closes_with_damper_loads_and_steering() {
         y = rk4(y, STEP, |z| {
             let x = State::from_array([z[0], z[1], z[2], z[3]]);
             let ev = evaluate(&susp, &sd, &x, &u)?;
-            let p_in = ev.power_loads() + ev.power_rack();
+            let p_in = ev.power_loads() + ev.power_rack(&susp);
             Ok::<_, wishbone::physics::PhysicsError>([
                 z[1],
                 ev.phi_ddot,

@@ -10,7 +10,7 @@ use std::f64::consts::PI;
 use nalgebra::{Matrix3, Vector3};
 use wishbone::maneuvers::{generate_scaled, DEFAULT_SEED, EVENTS};
 use wishbone::physics::dynamics::{
-    energy, evaluate, state_derivative, Inputs, LoadFrame, SpringDamper, State,
+    energy, evaluate, rack_force, state_derivative, Inputs, LoadFrame, SpringDamper, State,
 };
 use wishbone::physics::frame::ChassisMotion;
 use wishbone::physics::integrator;
@@ -281,7 +281,8 @@ fn the_jacobi_integral_holds_in_a_steadily_rotating_frame() {
 /// Newton–Euler balance (hub wrench plus every body's d'Alembert load) to
 /// round-off, and the LCA axis equation the solve leaves out holds, on
 /// every test maneuver (shortened to a fifth) on a moving body, and on the
-/// rear corner.
+/// rear corner. The rack's reaction along its axis is the steering
+/// actuator's force from Kane's equation along the rack travel.
 #[test]
 fn the_wrench_on_the_chassis_is_the_newton_euler_balance_of_the_corner() {
     let mut worst = (0.0_f64, 0.0_f64, 0.0_f64);
@@ -319,6 +320,12 @@ fn the_wrench_on_the_chassis_is_the_newton_euler_balance_of_the_corner() {
                     c.residual.abs() < 1e-9 * scale,
                     "{name} {k}: LCA axis {}",
                     c.residual
+                );
+                let actuator = rack_force(&susp, &ev);
+                assert!(
+                    (c.tie_rod_inner.y + actuator).abs() < 1e-9 * scale,
+                    "{name} {k}: rack {} vs actuator {actuator}",
+                    c.tie_rod_inner.y
                 );
                 worst = (
                     worst.0.max(df / scale),

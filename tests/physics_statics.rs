@@ -2,7 +2,7 @@
 //! only) and T10 (joint reactions balance loads and weights).
 
 use nalgebra::Vector3;
-use wishbone::physics::dynamics::{evaluate, Inputs, LoadFrame, SpringDamper, State};
+use wishbone::physics::dynamics::{evaluate, rack_force, Inputs, LoadFrame, SpringDamper, State};
 use wishbone::physics::{statics, Suspension};
 
 /// [N] the static front-left wheel load of PHYSICS.md.
@@ -136,11 +136,11 @@ fn chassis_reactions_balance_loads_and_weights_at_equilibrium() {
         assert!(r.lca_pivot.1.dot(&e_l).abs() < 1e-9);
         // The steering actuator force from the rack's balance equals the one
         // from Kane's equation along s.
+        let actuator = rack_force(&susp, &ev);
         assert!(
-            (r.rack.y - ev.rack_force).abs() < 1e-6 * (1.0 + ev.rack_force.abs()),
-            "{} vs {}",
+            (r.rack.y - actuator).abs() < 1e-6 * (1.0 + actuator.abs()),
+            "{} vs {actuator}",
             r.rack.y,
-            ev.rack_force
         );
         // Teeth: off equilibrium the body equations cannot all hold.
         let off = statics::joint_reactions(

@@ -311,7 +311,7 @@ fn rear_energy_budget_closes_with_damper_and_loads() {
         y = rk4(y, STEP, |z| {
             let x = State::from_array([z[0], z[1], z[2], z[3]]);
             let ev = evaluate(&susp, &sd, &x, &u)?;
-            assert_eq!(ev.power_rack(), 0.0, "no rack, no rack power");
+            assert_eq!(ev.power_rack(&susp), 0.0, "no rack, no rack power");
             let p_in = ev.power_loads();
             Ok::<_, wishbone::physics::PhysicsError>([
                 z[1],

@@ -158,8 +158,6 @@ pub struct Evaluation {
     /// [N], [N m] hub loads in the chassis frame.
     pub hub_force: V3,
     pub hub_moment: V3,
-    /// [N] force the steering actuator puts on the rack along +y.
-    pub rack_force: f64,
     /// The chassis motion the bodies felt.
     pub chassis: ChassisMotion,
 }
@@ -170,8 +168,8 @@ impl Evaluation {
         self.hub_force.dot(&self.vel.wheel_centre) + self.hub_moment.dot(&self.vel.w_carrier)
     }
     /// [W] power of the steering actuator on the rack.
-    pub fn power_rack(&self) -> f64 {
-        self.rack_force * self.vel.tr_in.y
+    pub fn power_rack(&self, susp: &Suspension) -> f64 {
+        rack_force(susp, self) * self.vel.tr_in.y
     }
     /// [W] power dissipated in the damper (>= 0).
     pub fn power_damper(&self) -> f64 {
@@ -387,17 +385,7 @@ pub fn evaluate(
     u: &Inputs,
 ) -> Result<Evaluation, PhysicsError> {
     let c = Core::new(susp, sd, x, u)?;
-    let g = &susp.geometry;
     let acc = c.rest.plus_scaled(&c.partial, c.phi_ddot);
-    // Kane's equation along s gives the actuator force that drives the rack.
-    let p_s = g.velocities(&c.pose, 0.0, 1.0);
-    let q_s = gravity_force(susp, &c.chassis, &p_s)
-        + c.hub_force.dot(&p_s.wheel_centre)
-        + c.hub_moment.dot(&p_s.w_carrier);
-    let rack_force = c.inertias.project(susp, &p_s, &c.vel, &acc)
-        + c.inertias
-            .project_transport(susp, &c.chassis, &p_s, &c.pose, &c.vel)
-        - q_s;
     Ok(Evaluation {
         pose: c.pose,
         vel: c.vel,
@@ -408,9 +396,23 @@ pub fn evaluate(
         strut: c.strut,
         hub_force: c.hub_force,
         hub_moment: c.hub_moment,
-        rack_force,
         chassis: c.chassis,
     })
+}
+
+/// [N] The force the steering actuator puts on the rack along +y at `ev`:
+/// Kane's equation along the rack travel `s`, which the driven rack
+/// satisfies through this force (not needed for the motion, so only
+/// computed when asked for).
+pub fn rack_force(susp: &Suspension, ev: &Evaluation) -> f64 {
+    let p_s = susp.geometry.velocities(&ev.pose, 0.0, 1.0);
+    let inertias = Inertias::new(susp, &ev.pose);
+    let q_s = gravity_force(susp, &ev.chassis, &p_s)
+        + ev.hub_force.dot(&p_s.wheel_centre)
+        + ev.hub_moment.dot(&p_s.w_carrier);
+    inertias.project(susp, &p_s, &ev.vel, &ev.acc)
+        + inertias.project_transport(susp, &ev.chassis, &p_s, &ev.pose, &ev.vel)
+        - q_s
 }
 
 /// The shared part of [`state_derivative`] and [`evaluate`].
@@ -551,7 +553,7 @@ mod tests {
             energy(&susp, &sd, &y).unwrap().total()
         };
         let rate = (at(h) - at(-h)) / (2.0 * h);
-        let power = ev.power_loads() + ev.power_rack() - ev.power_damper();
+        let power = ev.power_loads() + ev.power_rack(&susp) - ev.power_damper();
         assert!(
             (rate - power).abs() < 1e-5 * power.abs().max(1.0),
             "{rate} vs {power}"
