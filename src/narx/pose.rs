@@ -77,8 +77,17 @@ pub struct PoseOutputs {
     pub chassis: ChassisLoads,
     /// [rad/s] the LCA rate used.
     pub q_dot: f64,
-    /// The pose and velocities at this sample.
-    pub kinematics: (Pose, Motion),
+    /// The kinematics at this sample.
+    pub kinematics: Kinematics,
+}
+
+/// The pose, the velocities and the partial velocities for `q_lca` at one
+/// sample.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Kinematics {
+    pub pose: Pose,
+    pub vel: Motion,
+    pub partial: Motion,
 }
 
 /// What drives the corner at a sample: the hub loads in frame C and the
@@ -102,10 +111,11 @@ pub struct PoseMap {
     q_past: [f64; 2],
     /// [rad/s] the rate the last sample's outputs used.
     q_dot_past: f64,
-    /// The last sample's pose and velocities (a function of `q_past[0]`,
-    /// `q_dot_past` and the rack state, kept so the chassis load does not
-    /// solve the loops again; `None` after a reset or a state restore).
-    past: Option<(Pose, Motion)>,
+    /// The last sample's pose, velocities and partial velocities for
+    /// `q_lca` (a function of `q_past[0]`, `q_dot_past` and the rack state,
+    /// kept so the chassis load does not solve the loops again; `None`
+    /// after a reset or a state restore).
+    past: Option<Kinematics>,
     /// [rad] range of `q_lca` in which the loops close at zero rack travel
     /// (the network's output is held inside it).
     q_range: (f64, f64),
@@ -147,7 +157,7 @@ impl PoseMap {
     pub fn advance(&mut self, y: &PoseOutputs) {
         self.q_past = [y.pose[3], self.q_past[0]];
         self.q_dot_past = y.q_dot;
-        self.past = Some((y.kinematics.0, y.kinematics.1));
+        self.past = Some(y.kinematics);
     }
 
     /// One 1 ms step of the rack actuator with `s_rack` held.
@@ -244,7 +254,7 @@ impl PoseMap {
             ],
             chassis,
             q_dot,
-            kinematics: (pose, vel),
+            kinematics: Kinematics { pose, vel, partial },
         })
     }
 
@@ -258,19 +268,22 @@ impl PoseMap {
             return 0.0;
         }
         let g = &self.susp.geometry;
-        let (pose, vel) = match self.past {
+        let k = match self.past {
             Some(past) => past,
             None => {
                 let q = self.q_past[0].clamp(self.q_range.0, self.q_range.1);
                 let Ok(pose) = g.pose(q, self.s) else {
                     return 0.0;
                 };
-                (pose, g.velocities(&pose, self.q_dot_past, self.s_dot))
+                Kinematics {
+                    pose,
+                    vel: g.velocities(&pose, self.q_dot_past, self.s_dot),
+                    partial: g.velocities(&pose, 1.0, 0.0),
+                }
             }
         };
-        let q = chassis_generalized_force(&self.susp, cm, &pose, &vel);
-        let j = g.velocities(&pose, 1.0, 0.0).wheel_centre;
-        q / (pose.rot_carrier * Vector3::z()).dot(&j)
+        let q = chassis_generalized_force(&self.susp, cm, &k.pose, &k.vel, &k.partial);
+        q / (k.pose.rot_carrier * Vector3::z()).dot(&k.partial.wheel_centre)
     }
 }
 

@@ -348,21 +348,22 @@ fn hub_loads(pose: &Pose, u: &Inputs) -> (V3, V3) {
 }
 
 /// [N m] The generalized force along `phi` that the chassis motion `cm`
-/// puts on the bodies at `pose` moving with `vel`, beyond what a chassis
-/// at rest under the file's gravity does: the part of Kane's equation a
-/// chassis-fixed model lacks. Exactly zero on a chassis at rest.
+/// puts on the bodies at `pose` moving with `vel` (`p`: the partial
+/// velocities for `phi`), beyond what a chassis at rest under the file's
+/// gravity does: the part of Kane's equation a chassis-fixed model lacks.
+/// Exactly zero on a chassis at rest.
 pub fn chassis_generalized_force(
     susp: &Suspension,
     cm: &ChassisMotion,
     pose: &Pose,
     vel: &Motion,
+    p: &Motion,
 ) -> f64 {
-    let p = susp.geometry.velocities(pose, 1.0, 0.0);
     let inertias = Inertias::new(susp, pose);
     let rest = ChassisMotion::at_rest(susp.gravity);
-    gravity_force(susp, cm, &p)
-        - gravity_force(susp, &rest, &p)
-        - inertias.project_transport(susp, cm, &p, pose, vel)
+    gravity_force(susp, cm, p)
+        - gravity_force(susp, &rest, p)
+        - inertias.project_transport(susp, cm, p, pose, vel)
 }
 
 /// The state derivative `(phi_dot, phi_ddot, s_dot, s_ddot)`: the integrator's
@@ -423,7 +424,6 @@ struct Core {
     vel: Motion,
     /// Accelerations with phi_ddot = 0.
     rest: Motion,
-    inertias: Inertias,
     strut: StrutForce,
     hub_force: V3,
     hub_moment: V3,
@@ -471,7 +471,6 @@ impl Core {
             partial: p,
             vel,
             rest,
-            inertias,
             strut,
             hub_force,
             hub_moment,
