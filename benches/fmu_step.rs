@@ -1,8 +1,8 @@
 //! One 1 ms HIL cycle of each FMU as an importer runs it, through the FMI
 //! 2.0 C entry points (`wishbone::fmi::api`, which the exported `fmi2*`
 //! symbols call one to one): `fmi2SetReal` (all 16 inputs: hub loads, rack
-//! command and the chassis motion of a car that moves) + `fmi2DoStep(1 ms)`
-//! + `fmi2GetReal` (all 40 Real outputs both FMUs share: the suspension's
+//! command and the chassis motion of a car that moves) + `fmi2DoStep(1 ms)` +
+//! `fmi2GetReal` (all 40 Real outputs both FMUs share: the suspension's
 //! 16, the wrench on the chassis and the six joints' reactions) +
 //! `fmi2GetBoolean` (in_envelope, WishboneNarx), for WishboneNarx and
 //! WishbonePhysics in one run, their ratio, and the test fixture `Lag` (six

@@ -95,6 +95,21 @@ pub fn first_non_finite(hub: &[Vec<f64>; 6], s_rack: &[f64]) -> Option<(usize, &
     })
 }
 
+/// The first non-finite value of a chassis motion (the columns of
+/// [`CHASSIS_MOTION_HEADER`]), as (row, channel name): what a generator
+/// refuses to write next to the hub loads.
+pub fn first_non_finite_chassis(chassis: &[Vec<f64>; 9]) -> Option<(usize, &'static str)> {
+    chassis
+        .iter()
+        .zip(CHASSIS_MOTION_HEADER)
+        .find_map(|(column, channel)| {
+            column
+                .iter()
+                .position(|v| !v.is_finite())
+                .map(|i| (i, channel))
+        })
+}
+
 /// Sample time of every data file [s].
 pub const SAMPLE_TIME: f64 = 1e-3;
 

@@ -17,6 +17,11 @@ pub struct Args {
     /// Skip the PNG plots
     #[arg(long)]
     pub no_plots: bool,
+    /// Append the chassis motion (f_ch, w_ch, dw_ch in chassis axes, the
+    /// corner FMUs' inputs) after `s_rack`; without it the files are the
+    /// hub-load files of record
+    #[arg(long)]
+    pub chassis_motion: bool,
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
@@ -31,9 +36,12 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         .map(|name| {
             let e = generalization::generate(name, args.seed)
                 .with_context(|| format!("generating {name}"))?;
-            let csv = e
-                .write_csv(&args.out)
-                .with_context(|| format!("writing {name}"))?;
+            let csv = if args.chassis_motion {
+                e.write_csv_with_chassis_motion(&args.out)
+            } else {
+                e.write_csv(&args.out)
+            }
+            .with_context(|| format!("writing {name}"))?;
             if !args.no_plots && font.is_ok() {
                 let png = args.out.join(format!("{name}.png"));
                 generalization::plots::plot(&e, &png)

@@ -9,8 +9,11 @@
 //! tracker, not pure pursuit), other roads ([`road`]: ISO 8608 class C and
 //! D by shaped noise, cleats, potholes, a kerb) and other events
 //! ([`events`]). Shared with the generator only what is generic: the CSV
-//! layout ([`crate::data::MANEUVER_HEADER`]) and the thesis' 30 Hz output
-//! filter ([`crate::maneuvers::filter::LowPass`]).
+//! layout ([`crate::data::MANEUVER_HEADER`]), the thesis' 30 Hz output
+//! filter ([`crate::maneuvers::filter::LowPass`]) and the Euler-angle
+//! kinematics of the chassis motion ([`chassis`]), which
+//! [`Event::write_csv_with_chassis_motion`] appends as the corner FMUs'
+//! body-motion inputs ([`crate::data::CHASSIS_MOTION_HEADER`]).
 //!
 //! The loads stay in the physical envelope the 12 events exercise (each
 //! channel within 1.3 times their range, [`ENVELOPE`]) but in combinations
@@ -18,6 +21,7 @@
 //!
 //! Not for training: nothing here is tuned to what a network finds easy.
 
+pub mod chassis;
 pub mod driver;
 pub mod events;
 #[cfg(feature = "cli")]
@@ -28,7 +32,9 @@ pub mod vehicle;
 
 pub use events::EVENTS;
 
-use crate::data::{first_non_finite, write_maneuver, DataError, SAMPLE_TIME};
+use crate::data::{
+    first_non_finite, first_non_finite_chassis, write_maneuver, DataError, SAMPLE_TIME,
+};
 use crate::maneuvers::filter::LowPass;
 use std::path::{Path, PathBuf};
 use vehicle::{Vehicle, VehicleParams, FL};
@@ -80,6 +86,19 @@ pub struct Event {
     pub hub: [Vec<f64>; 6],
     /// [m] rack travel
     pub s_rack: Vec<f64>,
+    /// chassis-frame motion `f_ch`, `w_ch`, `dw_ch` (the order of
+    /// [`crate::data::CHASSIS_MOTION_HEADER`]) from the state and its
+    /// derivative under the sample's inputs ([`chassis::chassis_motion`]).
+    /// Not filtered: it is the body's exact motion, which a model
+    /// integrating it must find again. `dw_ch` is the derivative at the
+    /// sample instant, so it steps where the car's forces do: at every
+    /// sample with the held driver inputs (about 2e-3 rad/s2 in yaw in the
+    /// slalom), and on the road events where the slope of the profile
+    /// under a tyre steps (it is linear between grid points and enters the
+    /// contact force as -F_z dz/dx): a difference of `w_ch` samples across
+    /// a step misses about half of it (yaw in potholes_40: 3.8 of the
+    /// 7.5 rad/s2 peak).
+    pub chassis: [Vec<f64>; 9],
     /// [m] CG path; [rad] yaw; [m/s] speed; [m/s2] accelerations
     pub x: Vec<f64>,
     pub y: Vec<f64>,
@@ -134,7 +153,7 @@ fn run(name: &str, seed: u64, plan: events::Plan, car: &Vehicle) -> Event {
         // k / 1000 is the double nearest to the sample time.
         let t = k as f64 / 1000.0;
         let action = driver.act(t, SAMPLE_TIME, &st, car);
-        let snap = car.derivatives(&st, &action.inputs, &road).1;
+        let (deriv, snap) = car.derivatives(&st, &action.inputs, &road);
         let (loads, clipped) = hub_loads(&snap, car);
         for (c, f) in filters.iter_mut().enumerate() {
             ev.hub[c].push(f.step(loads[c]));
@@ -143,6 +162,10 @@ fn run(name: &str, seed: u64, plan: events::Plan, car: &Vehicle) -> Event {
         let (x, y, psi) = vehicle::pose(&st);
         ev.time.push(t);
         ev.s_rack.push(action.inputs.s_rack);
+        let motion = chassis::chassis_motion(car, &st, &deriv);
+        for (column, value) in ev.chassis.iter_mut().zip(motion) {
+            column.push(value);
+        }
         ev.x.push(x);
         ev.y.push(y);
         ev.psi.push(psi);
@@ -187,9 +210,10 @@ fn hub_loads(snap: &vehicle::Snapshot, car: &Vehicle) -> ([f64; 6], bool) {
     ([fx, fy, fz, m[0], m[1], m[2]], clipped)
 }
 
-/// Refuse an event with a non-finite load or rack value, naming where.
+/// Refuse an event with a non-finite load, rack or chassis-motion value,
+/// naming where.
 fn check_finite(ev: &Event) -> Result<(), SuiteError> {
-    match first_non_finite(&ev.hub, &ev.s_rack) {
+    match first_non_finite(&ev.hub, &ev.s_rack).or_else(|| first_non_finite_chassis(&ev.chassis)) {
         Some((i, channel)) => Err(SuiteError::Diverged {
             name: ev.name.clone(),
             time: ev.time[i],
@@ -202,8 +226,17 @@ fn check_finite(ev: &Event) -> Result<(), SuiteError> {
 impl Event {
     /// Write `<dir>/<name>.csv` (the maneuver layout) and return its path.
     pub fn write_csv(&self, dir: &Path) -> Result<PathBuf, SuiteError> {
+        self.write(dir, None)
+    }
+
+    /// [`Self::write_csv`] with the chassis motion appended after `s_rack`.
+    pub fn write_csv_with_chassis_motion(&self, dir: &Path) -> Result<PathBuf, SuiteError> {
+        self.write(dir, Some(&self.chassis))
+    }
+
+    fn write(&self, dir: &Path, chassis: Option<&[Vec<f64>; 9]>) -> Result<PathBuf, SuiteError> {
         let path = dir.join(format!("{}.csv", self.name));
-        write_maneuver(&path, &self.time, &self.hub, &self.s_rack, None)?;
+        write_maneuver(&path, &self.time, &self.hub, &self.s_rack, chassis)?;
         Ok(path)
     }
 }

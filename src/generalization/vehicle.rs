@@ -14,7 +14,9 @@
 //!   share through the roll centre and the anti-dive/anti-squat geometry
 //!   reaches the tyre at once; the rest pushes on the corner's sprung mass
 //!   and reaches the tyre through the spring and damper, so roll and pitch
-//!   respond with the body modes.
+//!   respond with the body modes. They are no states: the body attitude
+//!   the four corner heights imply, and the chassis frame's motion, are
+//!   [`super::chassis`]'s.
 //! - Quarter car per corner: sprung corner mass, wheel rate and damper,
 //!   unsprung mass, tyre spring and damper that lifts off (no pull).
 //! - Undriven front: rear-wheel drive, so the front hub sees no drive shaft
@@ -172,16 +174,16 @@ pub type State = [f64; N_STATES];
 const X: usize = 0;
 const Y: usize = 1;
 const PSI: usize = 2;
-const U: usize = 3;
-const V: usize = 4;
-const R: usize = 5;
+pub(super) const U: usize = 3;
+pub(super) const V: usize = 4;
+pub(super) const R: usize = 5;
 const ALPHA_F: usize = 6;
 const ALPHA_R: usize = 7;
 const AX: usize = 8;
 const AY: usize = 9;
 const DIST: usize = 10;
-const ZS: usize = 11;
-const WS: usize = 15;
+pub(super) const ZS: usize = 11;
+pub(super) const WS: usize = 15;
 const ZU: usize = 19;
 const WU: usize = 23;
 

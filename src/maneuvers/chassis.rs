@@ -37,27 +37,9 @@ use nalgebra::{Rotation3, Vector3};
 /// chassis axes.
 pub fn chassis_motion(vehicle: &Vehicle, st: &State, d: &State) -> [f64; 9] {
     let (x_pivot, x_origin) = vehicle.chassis_origin();
-    let (p, q, r) = (st[P], st[Q], st[R]);
-    let (dp, dq, dr) = (d[P], d[Q], d[R]);
-    let (s_phi, c_phi) = st[PHI].sin_cos();
-    let (s_th, c_th) = st[THETA].sin_cos();
-
-    // Euler rates (p = phi', q = theta', r = psi') to body rates, and the
-    // time derivative of that map (body components of an angular velocity
-    // change at its inertial rate, as w x w = 0).
-    let w = Vector3::new(
-        p - r * s_th,
-        q * c_phi + r * s_phi * c_th,
-        -q * s_phi + r * c_phi * c_th,
-    );
-    let dw = Vector3::new(
-        dp - dr * s_th - r * q * c_th,
-        dq * c_phi - q * p * s_phi + dr * s_phi * c_th + r * p * c_phi * c_th
-            - r * q * s_phi * s_th,
-        -dq * s_phi - q * p * c_phi + dr * c_phi * c_th
-            - r * p * s_phi * c_th
-            - r * q * c_phi * s_th,
-    );
+    // The states p, q, r are the Euler rates phi', theta', psi'.
+    let (r, dr) = (st[R], d[R]);
+    let (w, dw) = body_rates(st[PHI], st[THETA], [st[P], st[Q], r], [d[P], d[Q], dr]);
 
     // Acceleration of the pivot K in yaw-frame axes: the yaw frame's own,
     // carried from the total CG to K (x_pivot ahead of it), plus heave.
@@ -74,6 +56,38 @@ pub fn chassis_motion(vehicle: &Vehicle, st: &State, d: &State) -> [f64; 9] {
         + dw.cross(&k_to_o)
         + w.cross(&w.cross(&k_to_o));
     [f.x, f.y, f.z, w.x, w.y, w.z, dw.x, dw.y, dw.z]
+}
+
+/// The body-axes angular velocity `w` and acceleration `dw` of the
+/// attitude `Rz(psi) Ry(theta) Rx(phi)` (ZYX, ISO 8855) at roll `phi` and
+/// pitch `theta` [rad], from the Euler rates `[phi', theta', psi']`
+/// [rad/s] and their rates `[phi'', theta'', psi'']` [rad/s2]: the rate
+/// map and its time derivative (body components of an angular velocity
+/// change at its inertial rate, as w x w = 0). Generic kinematics, also
+/// what the generalization suite's body is given
+/// ([`crate::generalization::chassis`]).
+pub fn body_rates(
+    phi: f64,
+    theta: f64,
+    [p, q, r]: [f64; 3],
+    [dp, dq, dr]: [f64; 3],
+) -> (Vector3<f64>, Vector3<f64>) {
+    let (s_phi, c_phi) = phi.sin_cos();
+    let (s_th, c_th) = theta.sin_cos();
+    let w = Vector3::new(
+        p - r * s_th,
+        q * c_phi + r * s_phi * c_th,
+        -q * s_phi + r * c_phi * c_th,
+    );
+    let dw = Vector3::new(
+        dp - dr * s_th - r * q * c_th,
+        dq * c_phi - q * p * s_phi + dr * s_phi * c_th + r * p * c_phi * c_th
+            - r * q * s_phi * s_th,
+        -dq * s_phi - q * p * c_phi + dr * c_phi * c_th
+            - r * p * s_phi * c_th
+            - r * q * c_phi * s_th,
+    );
+    (w, dw)
 }
 
 #[cfg(test)]

@@ -27,7 +27,7 @@ pub mod vehicle;
 pub use events::EVENTS;
 pub use sim::Record;
 
-use crate::data::{first_non_finite, write_maneuver, DataError, CHASSIS_MOTION_HEADER};
+use crate::data::{first_non_finite, first_non_finite_chassis, write_maneuver, DataError};
 use std::path::{Path, PathBuf};
 
 /// [-] default seed of the road profile
@@ -83,20 +83,9 @@ pub fn generate_scaled(
 /// Refuse a record with a non-finite load, rack or chassis-motion value,
 /// naming where.
 fn check_finite(name: &str, r: &Record) -> Result<(), ManeuverError> {
-    let chassis = || {
-        r.chassis
-            .iter()
-            .zip(CHASSIS_MOTION_HEADER)
-            .find_map(|(column, channel)| {
-                column
-                    .iter()
-                    .position(|v| !v.is_finite())
-                    .map(|i| (i, channel))
-            })
-    };
     let first = first_non_finite(&r.hub_fl, &r.s_rack)
         .or_else(|| first_non_finite(&r.hub_rl, &r.s_rack))
-        .or_else(chassis);
+        .or_else(|| first_non_finite_chassis(&r.chassis));
     match first {
         Some((i, channel)) => Err(ManeuverError::Diverged {
             name: name.to_string(),
