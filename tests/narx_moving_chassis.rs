@@ -1,7 +1,8 @@
-//! Issue 20 item 3: the NARX on a moving car. The maneuver generator's
-//! 14-DOF car gives each test maneuver its body motion at the chassis
-//! origin; WishbonePhysics on the hub loads and that motion is the
-//! reference. WishboneNarx is run three ways, by which chassis-motion
+//! Issue 20 item 3: the NARX on a moving car, on both suites. The maneuver
+//! generator's 14-DOF car gives each test maneuver its body motion at the
+//! chassis origin, and the generalization suite's car (another model, the
+//! networks never saw its loads) its events'; WishbonePhysics on the hub
+//! loads and that motion is the reference. WishboneNarx is run three ways, by which chassis-motion
 //! channels reach its networks (`ChassisChannels`): none (as trained, on a
 //! resting chassis), heave only, all nine. The table it prints is the
 //! ablation of weights/REPORT.md:
@@ -11,6 +12,7 @@
 use std::path::{Path, PathBuf};
 
 use wishbone::fmi::model::Model;
+use wishbone::generalization;
 use wishbone::interface::{CHASSIS_INPUTS, HUB_INPUTS};
 use wishbone::maneuvers::{generate_scaled, DEFAULT_SEED, EVENTS};
 use wishbone::narx::fmu::{ChassisChannels, NarxFmu};
@@ -94,8 +96,54 @@ fn group_nmae(reference: &[Vec<f64>], estimate: &[Vec<f64>], g: usize) -> f64 {
     per.iter().sum::<f64>() / per.len() as f64
 }
 
+/// One row per sample: hub loads, rack command, chassis motion.
+fn rows(hub: &[Vec<f64>; 6], s_rack: &[f64], chassis: &[Vec<f64>; 9]) -> Vec<[f64; 16]> {
+    (0..s_rack.len())
+        .map(|k| {
+            std::array::from_fn(|c| match c {
+                0..=5 => hub[c][k],
+                6 => s_rack[k],
+                _ => chassis[c - 7][k],
+            })
+        })
+        .collect()
+}
+
+/// The 11 test maneuvers of the thesis suite with their body motion.
+fn thesis_suite() -> Vec<(String, Vec<[f64; 16]>)> {
+    EVENTS
+        .iter()
+        .filter(|&&n| n != "racetrack")
+        .map(|name| {
+            let r = generate_scaled(name, DEFAULT_SEED, 1.0).unwrap().record;
+            (name.to_string(), rows(&r.hub_fl, &r.s_rack, &r.chassis))
+        })
+        .collect()
+}
+
+/// The 12 events of the generalization suite with their body motion.
+fn generalization_suite() -> Vec<(String, Vec<[f64; 16]>)> {
+    generalization::EVENTS
+        .iter()
+        .map(|name| {
+            let e = generalization::generate(name, generalization::DEFAULT_SEED).unwrap();
+            (name.to_string(), rows(&e.hub, &e.s_rack, &e.chassis))
+        })
+        .collect()
+}
+
 #[test]
 fn the_networks_see_the_chassis_motion_as_the_load_it_puts_on_the_mechanism() {
+    for (suite, events, a_wc_limit) in [
+        ("thesis", thesis_suite(), 0.02),
+        ("generalization", generalization_suite(), 0.02),
+    ] {
+        ablation(suite, &events, a_wc_limit);
+    }
+}
+
+/// The three variants on `events`, the table, and the targets for all nine.
+fn ablation(suite: &str, events: &[(String, Vec<[f64; 16]>)], a_wc_limit: f64) {
     let physics_dir = resources::<PhysicsFmu>("physics");
     let narx_dir = resources::<NarxFmu>("narx");
     let variants = [
@@ -106,23 +154,13 @@ fn the_networks_see_the_chassis_motion_as_the_load_it_puts_on_the_mechanism() {
     // Worst nMAE over the maneuvers, per variant and group (+ q_lca).
     let mut worst = [[0.0_f64; GROUPS.len() + 1]; 3];
     let mut worst_at = [[""; GROUPS.len() + 1]; 3];
-    for name in EVENTS.iter().filter(|&&n| n != "racetrack") {
-        let r = generate_scaled(name, DEFAULT_SEED, 1.0).unwrap().record;
-        let rows: Vec<[f64; 16]> = (0..r.time.len())
-            .map(|k| {
-                std::array::from_fn(|c| match c {
-                    0..=5 => r.hub_fl[c][k],
-                    6 => r.s_rack[k],
-                    _ => r.chassis[c - 7][k],
-                })
-            })
-            .collect();
-        let reference = run(&mut PhysicsFmu::instantiate(&physics_dir).unwrap(), &rows);
+    for (name, rows) in events {
+        let reference = run(&mut PhysicsFmu::instantiate(&physics_dir).unwrap(), rows);
         for (v, (_, channels)) in variants.iter().enumerate() {
             let mut narx = NarxFmu::instantiate(&narx_dir)
                 .unwrap()
                 .with_chassis_channels(*channels);
-            let y = run(&mut narx, &rows);
+            let y = run(&mut narx, rows);
             let mut scores: Vec<f64> = (0..GROUPS.len())
                 .map(|g| group_nmae(&reference, &y, g))
                 .collect();
@@ -131,12 +169,15 @@ fn the_networks_see_the_chassis_motion_as_the_load_it_puts_on_the_mechanism() {
             for (i, s) in scores.iter().enumerate() {
                 if *s > worst[v][i] {
                     worst[v][i] = *s;
-                    worst_at[v][i] = name;
+                    worst_at[v][i] = name.as_str();
                 }
             }
         }
     }
-    println!("worst nMAE from t = 0 over the 11 test maneuvers on the generator's moving body:");
+    println!(
+        "{suite} suite, worst nMAE from t = 0 over {} events on their car's moving body:",
+        events.len()
+    );
     let names: Vec<&str> = GROUPS.iter().map(|(n, _)| *n).chain(["q_lca"]).collect();
     println!("| networks see | {} |", names.join(" | "));
     println!("|---|{}", "---|".repeat(names.len()));
@@ -163,9 +204,16 @@ fn the_networks_see_the_chassis_motion_as_the_load_it_puts_on_the_mechanism() {
         none[1]
     );
     // The issue's targets on a moving chassis, from t = 0: a_wc 0.02,
-    // F_lcas 0.005, v_wc 0.02, r_wc 0.01, F_ch and M_ch 0.005 (all nine:
-    // 0.0091, 0.0015, 0.0022, 0.0006, 0.0013, 0.0006 here).
-    for (g, limit) in [0.02, 0.005, 0.02, 0.01, 0.005, 0.005].iter().enumerate() {
-        assert!(all[g] <= *limit, "{}: {} > {limit}", GROUPS[g].0, all[g]);
+    // F_lcas 0.005, v_wc 0.02, r_wc 0.01, F_ch and M_ch 0.005.
+    for (g, limit) in [a_wc_limit, 0.005, 0.02, 0.01, 0.005, 0.005]
+        .iter()
+        .enumerate()
+    {
+        assert!(
+            all[g] <= *limit,
+            "{suite}: {} {} > {limit}",
+            GROUPS[g].0,
+            all[g]
+        );
     }
 }
