@@ -434,6 +434,7 @@ struct Core {
 }
 
 impl Core {
+    #[inline(always)]
     fn new(
         susp: &Suspension,
         sd: &SpringDamper,
