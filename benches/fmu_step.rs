@@ -8,6 +8,25 @@
 //! WishbonePhysics in one run, their ratio, and the test fixture `Lag` (six
 //! first-order lags, a few multiply-adds), whose cycle is the FMI layer's
 //! own cost.
+//!
+//! Figures (`cargo bench --bench fmu_step`, quiet 2-vCPU AMD EPYC Zen 4,
+//! session 8): WishboneNarx 2.34 us, WishbonePhysics 4.83 us, Lag 95 ns.
+//! Targets 1 us and 5 us: the physics meets its own, the NARX misses its.
+//! Where the NARX's cycle goes (`perf record` of this bench, shares of
+//! the cycle): the two networks in closed loop with the a_wc network's
+//! fixed point followed by two Newton steps a sample (each a Jacobian and
+//! a 3 x 3 solve) 27 %, of which `exp` of the logsig nodes 7 %: the
+//! networks are a few hundred multiply-adds, the fixed point's tracking as
+//! much again; the exact kinematics of the q_lca angle (one loop closure
+//! with its `acos`/`atan2` and Newton polish, the velocity, partial
+//! velocity and acceleration passes) 20 %; the loads on the chassis
+//! (d'Alembert loads, the 4 x 4 solve, the pivots) 17 %; the chassis
+//! motion's load on the networks (its generalized force) 5 %; copies of
+//! the pose structs 5 %; the FMI layer (argument checks, state machine,
+//! clock) 10 %, the `Lag` cycle's 95 ns; the envelope's cell lookup 2 %.
+//! The physics' cycle is four RK4 stages and the outputs' evaluation, each
+//! a loop closure (a quarter of the cycle), velocity and acceleration
+//! passes and Kane's projections, plus the loads on the chassis (7 %).
 
 use std::ffi::{c_void, CString};
 use std::hint::black_box;

@@ -143,15 +143,17 @@ fn model_exchange_event_and_derivative_calls_allocate_nothing() {
     assert_eq!(n, 0, "{n} heap allocations in Model Exchange calls");
 }
 
-/// One HIL cycle of a shipped FMU through the C ABI: set the 7 hub inputs,
-/// one 1 ms step, read the 9 outputs shared by both FMUs.
+/// One HIL cycle of a shipped FMU through the C ABI: set all 16 inputs
+/// (the hub loads and the motion of a chassis that brakes, corners, heaves,
+/// rolls and pitches), one 1 ms step, read all 40 Real outputs (the loads
+/// on the chassis among them).
 fn shipped_cycle_allocates_nothing<M: wishbone::fmi::model::Model>() {
     let fmu = instantiate::<M>(Kind::CoSimulation);
     assert_eq!(fmu.set_real(&[2], &[691.6]), Status::Ok);
     fmu.initialize();
-    let u_vr = [0u32, 1, 2, 3, 4, 5, 6];
-    let y_vr: Vec<u32> = (7..16).collect();
-    let mut y = [0.0; 9];
+    let u_vr = [0u32, 1, 2, 3, 4, 5, 6, 34, 35, 36, 37, 38, 39, 40, 41, 42];
+    let y_vr: Vec<u32> = (7..23).chain(43..67).collect();
+    let mut y = [0.0; 40];
     let n = allocations_in(|| {
         for k in 0..5_000u32 {
             let t = f64::from(k) * TS;
@@ -163,12 +165,21 @@ fn shipped_cycle_allocates_nothing<M: wishbone::fmi::model::Model>() {
                 5.0 * t.sin(),
                 2.0 * (2.0 * t).cos(),
                 0.003 * (2.0 * t).sin(),
+                -2.0 * (3.0 * t).sin(),
+                3.0 * (2.0 * t).sin(),
+                9.81 + 1.5 * (7.0 * t).sin(),
+                0.1 * (5.0 * t).sin(),
+                -0.05 * (4.0 * t).sin(),
+                0.3 * (2.0 * t).sin(),
+                0.5 * (5.0 * t).cos(),
+                -0.2 * (4.0 * t).cos(),
+                0.6 * (2.0 * t).cos(),
             ];
             assert_eq!(fmu.set_real(&u_vr, &u), Status::Ok);
             assert_eq!(fmu.do_step(t, TS), Status::Ok);
-            // SAFETY: our live instance and arrays of nine elements.
+            // SAFETY: our live instance and arrays of forty elements.
             let g = unsafe {
-                wishbone::fmi::api::get_real::<M>(fmu.c, y_vr.as_ptr(), 9, y.as_mut_ptr())
+                wishbone::fmi::api::get_real::<M>(fmu.c, y_vr.as_ptr(), 40, y.as_mut_ptr())
             };
             assert_eq!(g, Status::Ok);
         }

@@ -133,15 +133,19 @@ const fn discrete(
     Variable::output(name, vr, unit, Variability::Discrete, description, INPUTS)
 }
 
-/// The chassis-fixed table (value references 0..=22 and Boolean 0), then
-/// the chassis motion and the loads on the chassis (34..=66, as in
-/// WishbonePhysics).
+/// The chassis-fixed table's Reals (value references 0..=22), the chassis
+/// motion and the loads on the chassis (34..=66, as in WishbonePhysics),
+/// then the Boolean `in_envelope`: the Real outputs in value-reference
+/// order, as importers list them, before the Boolean.
 const VARIABLES: [Variable; 57] = concat(
-    concat::<Variable, 24, 9, 33>(SUSPENSION_VARIABLES, CHASSIS_INPUTS),
-    chassis_outputs(Variability::Discrete, INPUTS),
+    concat::<Variable, 23, 9, 32>(SUSPENSION_VARIABLES, CHASSIS_INPUTS),
+    concat::<Variable, 24, 1, 25>(
+        chassis_outputs(Variability::Discrete, INPUTS),
+        [IN_ENVELOPE],
+    ),
 );
 
-const SUSPENSION_VARIABLES: [Variable; 24] = concat(
+const SUSPENSION_VARIABLES: [Variable; 23] = concat(
     HUB_INPUTS,
     [
         discrete("a_wc_x", VR_A_WC, "m/s2", "Acceleration of the wheel centre, chassis frame x (a_wc network projected onto the mechanism's motion)"),
@@ -160,7 +164,10 @@ const SUSPENSION_VARIABLES: [Variable; 24] = concat(
         discrete("l_sd", VR_Q_LCA + 1, "m", "Spring/damper length (q_lca network through the exact kinematics)"),
         discrete("toe", VR_Q_LCA + 2, "rad", "Toe-in, positive when the front of the wheel points inboard (q_lca network through the exact kinematics)"),
         discrete("camber", VR_Q_LCA + 3, "rad", "Camber, negative when the top of the wheel leans inboard (q_lca network through the exact kinematics)"),
-        Variable {
+    ],
+);
+
+const IN_ENVELOPE: Variable = Variable {
             name: "in_envelope",
             vr: VR_IN_ENVELOPE,
             ty: VarType::Boolean,
@@ -169,12 +176,10 @@ const SUSPENSION_VARIABLES: [Variable; 24] = concat(
             initial: Some(Initial::Calculated),
             start: None,
             unit: None,
-            description: "False while any input lies outside the range seen in training, or the combination of inputs is unlike the training data (a 7-D grid of visited cells): the outputs are extrapolated",
+            description: "False while any input the networks see (the hub inputs, the chassis motion's load included) lies outside the range seen in training, or their combination is unlike the training data (a 7-D grid of visited cells): the outputs are extrapolated",
             dependencies: Some(INPUTS),
             derivative_of: None,
-        },
-    ],
-);
+        };
 
 /// Which chassis-motion inputs reach the networks (as the load they put on
 /// the mechanism, `PoseMap::chassis_load`). The FMU passes them all; the

@@ -128,9 +128,15 @@ def test_model_exchange_with_fixed_step_euler_is_ok_unconnected_and_driven(shipp
         # Euler's own error against RK4, per output (tests/physics_euler.rs
         # measures it on the test maneuvers). a_wc is the one it hurts: this
         # slow manoeuvre barely accelerates the wheel (measured 0.15 of its
-        # small range; positions, rates and forces 0.0010-0.0033).
+        # small range; positions, rates and the strut force 0.0010-0.0033).
+        # The loads on the chassis carry the bodies' mass times that
+        # acceleration, which on components the slow loads barely move is
+        # most of their range (measured 0.0005-0.034, F_tr_in_y the worst:
+        # the rack's inertia).
         span = np.maximum(np.ptp(ref, axis=0), 1e-6)
         nmae = np.abs(rows - ref).mean(axis=0) / span
         names = [v.name for v in shipped.real_outputs]
+        inertial = ("F_ch", "M_ch", "F_uca", "F_lca", "F_sd_top", "F_tr_in")
         for name, e in zip(names, nmae):
-            assert e < (0.2 if name.startswith("a_wc") else 0.005), (name, e)
+            limit = 0.2 if name.startswith("a_wc") else 0.05 if name.startswith(inertial) else 0.005
+            assert e < limit, (name, e)
