@@ -107,7 +107,7 @@ mod tests {
     use super::super::vehicle::{pose, Inputs, VehicleParams};
     use super::*;
     use crate::generalization::driver::smoothstep;
-    use nalgebra::Matrix3;
+    use crate::maneuvers::chassis::worst_rate_error;
 
     /// Body to inertial axes, the attitude the chassis motion assumes.
     fn rotation(car: &Vehicle, st: &State) -> Rotation3<f64> {
@@ -189,16 +189,7 @@ mod tests {
         // differences over +-n samples agree to their truncation, which
         // grows by 4 from n = 1 to 2 (an error in the rate map would not
         // shrink with h).
-        let worst_w = |n: usize| {
-            (n..att.len() - n)
-                .map(|k| {
-                    let dr = (att[k + n].matrix() - att[k - n].matrix()) / (2.0 * n as f64 * h);
-                    let w_cross: Matrix3<f64> = att[k].matrix().transpose() * dr;
-                    let w_fd = Vector3::new(w_cross[(2, 1)], w_cross[(0, 2)], w_cross[(1, 0)]);
-                    (w_fd - vec3(&motion[k], 3)).norm()
-                })
-                .fold(0.0, f64::max)
-        };
+        let worst_w = |n: usize| worst_rate_error(&att, &motion, h, n);
         let (e1, e2) = (worst_w(1), worst_w(2));
         assert!(
             e1 < 3e-5 && (3.5..4.5).contains(&(e2 / e1)),

@@ -90,12 +90,34 @@ pub fn body_rates(
     (w, dw)
 }
 
+/// [rad/s] The largest difference between the body rate `w_ch` (columns 3..6
+/// of each `motion` row) and the rate of the attitudes `att`, sampled every
+/// `h`, by central differences over +-n samples: dR/dt = R [w]x. The
+/// generators' tests hold their chassis motion to it (truncation only: it
+/// grows by 4 when n doubles).
+#[cfg(test)]
+pub(crate) fn worst_rate_error(
+    att: &[Rotation3<f64>],
+    motion: &[[f64; 9]],
+    h: f64,
+    n: usize,
+) -> f64 {
+    (n..att.len() - n)
+        .map(|k| {
+            let dr = (att[k + n].matrix() - att[k - n].matrix()) / (2.0 * n as f64 * h);
+            let w_cross: nalgebra::Matrix3<f64> = att[k].matrix().transpose() * dr;
+            let w_fd = Vector3::new(w_cross[(2, 1)], w_cross[(0, 2)], w_cross[(1, 0)]);
+            let m = &motion[k];
+            (w_fd - Vector3::new(m[3], m[4], m[5])).norm()
+        })
+        .fold(0.0, f64::max)
+}
+
 #[cfg(test)]
 mod tests {
     use super::super::road::Road;
     use super::super::vehicle::{Inputs, RoadFrame, VehicleParams, PSI, ZB};
     use super::*;
-    use nalgebra::Matrix3;
 
     /// Body to inertial axes, the attitude the chassis motion assumes.
     fn attitude(st: &State) -> Rotation3<f64> {
@@ -174,16 +196,7 @@ mod tests {
         // (n h)^2 / 6 |R'''|, largest at the brake step (pitch jerk). Its
         // factor 4 from n = 1 to 2 shows that nothing but truncation is
         // left: an error in the rate formulas would not shrink with h.
-        let worst_w = |n: usize| {
-            (n..att.len() - n)
-                .map(|k| {
-                    let dr = (att[k + n].matrix() - att[k - n].matrix()) / (2.0 * n as f64 * h);
-                    let w_cross: Matrix3<f64> = att[k].matrix().transpose() * dr;
-                    let w_fd = Vector3::new(w_cross[(2, 1)], w_cross[(0, 2)], w_cross[(1, 0)]);
-                    (w_fd - vec3(&motion[k], 3)).norm()
-                })
-                .fold(0.0, f64::max)
-        };
+        let worst_w = |n: usize| worst_rate_error(&att, &motion, h, n);
         let (e1, e2) = (worst_w(1), worst_w(2));
         assert!(
             e1 < 3e-4 && (3.5..4.5).contains(&(e2 / e1)),
