@@ -52,7 +52,7 @@ if ! grep -qs "^\"fmi-sim $FMI_SIM_VERSION " target/tools/.crates.toml; then
 fi
 
 stage "FMUs: target/fmu/ (linux64 + win64), target/fmu/aarch64/ and target/fmu-fixture/ (test-only fixture)"
-cargo run --release -q -p fmu-build
+cargo run --release -q -p fmu-build -- --platforms all
 cargo run --release -q -p fmu-build -- --fixture
 
 stage "fmi-fuzz: the FMUs' C ABI (tests/fmi-fuzz): random call sequences, 64 threads"

@@ -3,7 +3,9 @@
 //!
 //! ```text
 //! cargo run --release -p fmu-build              build, write modelDescription/, zip target/fmu/*.fmu
-//!                                               (linux64 + win64) and target/fmu/aarch64/*.fmu
+//!                                               (linux64 + win64) and target/fmu/aarch64/*.fmu: the
+//!                                               platforms this machine can build, warning about the rest
+//! cargo run --release -p fmu-build -- --platforms all   insist on all three
 //! cargo run --release -p fmu-build -- --platforms linux64,win64   only these binaries
 //! cargo run --release -p fmu-build -- --geometry my.json --weights my-weights/ \
 //!     --identifier Acme --side right --out dist/   AcmeNarx.fmu and AcmePhysics.fmu in dist/
@@ -28,7 +30,9 @@ const USAGE: &str =
                  [--identifier PREFIX] [--side left|right] [--out DIR]
        fmu-build --fixture | --check | --readme
 
-  --platforms LIST     binaries to build (default: all three)
+  --platforms LIST     binaries to build, insisting on each (linux64,win64,aarch64
+                       or all; default: those this machine can build, with a
+                       warning naming what the others need)
   --geometry FILE      suspension JSON (default: src/physics/suspension.json)
   --weights DIR        NARX weights and envelope (default: weights/)
   --identifier PREFIX  model identifiers PREFIXNarx and PREFIXPhysics (default: Wishbone)
@@ -81,6 +85,16 @@ fn parse(root: &Path, args: &[String]) -> Result<Command, String> {
             }
             _ => return Err(format!("unknown arguments {args:?}")),
         }
+    }
+    if !seen.contains(&"--platforms") {
+        let (found, warning) = Toolchain::available(&options.platforms);
+        if found.is_empty() {
+            return Err(warning.unwrap_or_default());
+        }
+        if let Some(warning) = warning {
+            eprintln!("fmu-build: warning: {warning}");
+        }
+        options.platforms = found;
     }
     Ok(Command::Package(options))
 }

@@ -20,7 +20,7 @@ pub enum Platform {
 }
 
 impl Platform {
-    /// Every platform, the default of `--platforms`, in archive order.
+    /// Every platform (`--platforms all`), in archive order.
     pub const ALL: [Platform; 3] = [Platform::Linux64, Platform::Win64, Platform::Aarch64];
 
     /// The name `--platforms` takes.
@@ -104,8 +104,12 @@ impl Platform {
         }
     }
 
-    /// `--platforms linux64,win64`: each name once, in [`Platform::ALL`] order.
+    /// `--platforms linux64,win64`: each name once, in [`Platform::ALL`] order;
+    /// `all` is every platform.
     pub fn parse_list(list: &str) -> Result<Vec<Platform>, String> {
+        if list.trim() == "all" {
+            return Ok(Platform::ALL.to_vec());
+        }
         let mut chosen = Vec::new();
         for name in list.split(',').map(str::trim) {
             let p = Platform::ALL
@@ -113,7 +117,7 @@ impl Platform {
                 .find(|p| p.name() == name)
                 .ok_or_else(|| {
                     format!(
-                        "unknown platform `{name}` in --platforms (choose from {})",
+                        "unknown platform `{name}` in --platforms (choose from {}, or all)",
                         Platform::ALL.map(Platform::name).join(", ")
                     )
                 })?;

@@ -38,6 +38,14 @@ impl Toolchain {
         summarize(platforms.iter().map(|&p| Toolchain::find(p)).collect())
     }
 
+    /// The platforms of `platforms` this machine can build, and a warning
+    /// naming what each other one lacks (`None` when all build): the
+    /// default build's choice, so that the README's first command builds
+    /// on any machine and says what a cross build would need.
+    pub fn available(platforms: &[Platform]) -> (Vec<Platform>, Option<String>) {
+        choose(platforms.iter().map(|&p| Toolchain::find(p)).collect())
+    }
+
     fn find(platform: Platform) -> Result<Toolchain, Vec<String>> {
         let (Some(triple), Some((linker, _))) = (platform.triple(), platform.linker()) else {
             return if cfg!(all(target_os = "linux", target_arch = "x86_64")) {
@@ -117,6 +125,36 @@ fn verdict(
     })
 }
 
+/// The platforms that were found, and a warning with what the others lack.
+fn choose(results: Vec<Result<Toolchain, Vec<String>>>) -> (Vec<Platform>, Option<String>) {
+    let found: Vec<Platform> = results
+        .iter()
+        .filter_map(|r| r.as_ref().ok().map(|t| t.platform))
+        .collect();
+    let missing: Vec<String> = results
+        .into_iter()
+        .filter_map(Result::err)
+        .flatten()
+        .collect();
+    let warning = (!missing.is_empty()).then(|| {
+        format!(
+            "building {} only; this machine cannot build the rest:\n  {}\n\
+             install that and build again, or insist on every platform with --platforms all",
+            if found.is_empty() {
+                "nothing".to_owned()
+            } else {
+                found
+                    .iter()
+                    .map(|p| p.name())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            },
+            missing.join("\n  ")
+        )
+    });
+    (found, warning)
+}
+
 /// Every toolchain, or one message with everything missing and the
 /// `--platforms` that would build now.
 fn summarize(results: Vec<Result<Toolchain, Vec<String>>>) -> Result<Vec<Toolchain>, String> {
@@ -133,7 +171,7 @@ fn summarize(results: Vec<Result<Toolchain, Vec<String>>>) -> Result<Vec<Toolcha
     let buildable: Vec<&str> = found.iter().map(|t| t.platform.name()).collect();
     Err(format!(
         "this machine cannot build every chosen platform:\n  {}\n\
-         install that, or choose with --platforms (e.g. --platforms {}; the default is {})",
+         install that, or choose with --platforms (e.g. --platforms {}; all is {})",
         missing.join("\n  "),
         if buildable.is_empty() {
             "linux64".to_owned()
@@ -238,6 +276,37 @@ mod tests {
         ] {
             assert!(err.contains(needed), "{needed} not in: {err}");
         }
+    }
+
+    #[test]
+    fn the_default_builds_what_it_can_and_names_what_a_cross_build_lacks() {
+        let (found, warning) = choose(vec![
+            Ok(Toolchain::host()),
+            verdict(
+                Platform::Win64,
+                Std::Prebuilt,
+                "x86_64-w64-mingw32-gcc".into(),
+                false,
+            ),
+            verdict(
+                Platform::Aarch64,
+                Std::Missing,
+                "aarch64-linux-gnu-gcc".into(),
+                true,
+            ),
+        ]);
+        assert_eq!(found, [Platform::Linux64]);
+        let warning = warning.expect("two platforms cannot build");
+        for needed in [
+            "building linux64 only",
+            "apt-get install gcc-mingw-w64-x86-64",
+            "rustup target add aarch64-unknown-linux-gnu",
+            "--platforms all",
+        ] {
+            assert!(warning.contains(needed), "{needed} not in: {warning}");
+        }
+        let (all, none) = choose(vec![Ok(Toolchain::host())]);
+        assert_eq!((all, none), (vec![Platform::Linux64], None));
     }
 
     #[test]
