@@ -90,8 +90,9 @@ pub const HUB_INPUT_NAMES: [&str; 7] = [
 ];
 
 /// [m/s2] The specific force of a chassis at rest (+g up): the start value
-/// of `f_ch_z`. It is the suspension file's default `gravity`; a file with
-/// another `gravity` starts its instances at rest under that one.
+/// of `f_ch_z`, and the `gravity` the FMUs accept in their suspension file
+/// (gravity reaches them through `f_ch_z`; a vehicle model with another
+/// gravity gives it there).
 pub const REST_F_CH_Z: f64 = 9.81;
 
 /// First value reference of the chassis-motion inputs (after the physics

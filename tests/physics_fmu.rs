@@ -327,6 +327,31 @@ fn corrupt_resource_is_a_resource_error_naming_the_field() {
     }
 }
 
+/// Gravity reaches the FMUs through `f_ch_z` alone: a suspension file with
+/// another `gravity` than that input's start value is refused by both,
+/// naming the file and what to do, rather than silently ignored.
+#[test]
+fn a_suspension_file_with_another_gravity_is_refused_by_both_fmus() {
+    let dir = std::env::temp_dir().join(format!("wishbone-gravity-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    for r in wishbone::narx::fmu::NarxFmu::RESOURCES {
+        std::fs::copy(root.join(r.source), dir.join(r.name)).unwrap();
+    }
+    let mut params = serde_json::to_value(&Suspension::default_front_left().params).unwrap();
+    params["gravity"] = 9.80665.into();
+    std::fs::write(dir.join("suspension.json"), params.to_string()).unwrap();
+    let check = |r: Result<(), ModelError>| match r {
+        Err(ModelError::Resource(msg)) => assert!(
+            msg.contains("suspension.json: gravity = 9.80665") && msg.contains("f_ch_z"),
+            "{msg}"
+        ),
+        other => panic!("{other:?}"),
+    };
+    check(PhysicsFmu::instantiate(&dir).map(|_| ()));
+    check(wishbone::narx::fmu::NarxFmu::instantiate(&dir).map(|_| ()));
+}
+
 /// The declared `dependencies` are honest at a communication point: an
 /// output that does not list an input keeps its value when only that input
 /// changes (what Simulink's algebraic-loop analysis relies on), and a_wc,

@@ -60,7 +60,7 @@ use crate::interface::{
     chassis_outputs, input_slot, Side, CHASSIS_INPUTS, CHASSIS_OUTPUT_NAMES, HUB_INPUTS,
     HUB_INPUT_NAMES, INPUT_NAMES, SHARED_UNITS, VR_CHASSIS_OUTPUT0,
 };
-use crate::physics::fmu::{chassis_load_values, input_starts};
+use crate::physics::fmu::{chassis_load_values, check_gravity, INPUT_STARTS};
 use crate::physics::frame::ChassisMotion;
 use crate::physics::Suspension;
 
@@ -307,9 +307,6 @@ pub struct NarxFmu {
     /// F_wc [N], M_wc [N m] in frame C, s_rack [m], f_ch [m/s2], w_ch
     /// [rad/s], dw_ch [rad/s2], as set (this side's; `INPUT_NAMES`).
     inputs: [f64; N_INPUTS],
-    /// What an instance starts with: the design load, the chassis at rest
-    /// under the suspension file's gravity.
-    starts: [f64; N_INPUTS],
     /// a_wc [m/s2], F_lcas [N], v_wc [m/s], r_wc [m], q_lca [rad], l_sd
     /// [m], toe and camber [rad], in value-reference order, of the left
     /// corner (`get_real` mirrors them for a right one).
@@ -339,8 +336,9 @@ impl NarxFmu {
             Net::load(resources, &NETWORKS[0])?,
             Net::load(resources, &NETWORKS[1])?,
         ];
-        let file = Suspension::from_file(&resources.join(SUSPENSION_FILE))
-            .map_err(|e| ModelError::Resource(e.to_string()))?;
+        let path = resources.join(SUSPENSION_FILE);
+        let file = Suspension::from_file(&path).map_err(|e| ModelError::Resource(e.to_string()))?;
+        check_gravity(&file, &path)?;
         let side = file.side;
         // The kinematics of the file's own (left) corner: the outputs are
         // mirrored afterwards, exactly.
@@ -350,7 +348,6 @@ impl NarxFmu {
         let cells = InputCells::load(&resources.join(ENVELOPE_FILE))
             .map(Arc::new)
             .map_err(ModelError::Resource)?;
-        let starts = input_starts(&susp);
         Ok(NarxFmu {
             nets,
             side,
@@ -358,8 +355,7 @@ impl NarxFmu {
             steered: susp.steered,
             pose: PoseMap::new(susp),
             cells,
-            inputs: starts,
-            starts,
+            inputs: INPUT_STARTS,
             outputs: [0.0; N_OUTPUTS],
             chassis: [0.0; N_CHASSIS_OUTPUTS],
             in_envelope: true,
@@ -490,7 +486,7 @@ impl Model for NarxFmu {
     }
 
     fn reset(&mut self) {
-        self.inputs = self.starts;
+        self.inputs = INPUT_STARTS;
         self.outputs = [0.0; N_OUTPUTS];
         self.chassis = [0.0; N_CHASSIS_OUTPUTS];
         self.in_envelope = true;

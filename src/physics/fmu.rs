@@ -36,7 +36,7 @@ use crate::fmi::model::{
 };
 use crate::interface::{
     chassis_outputs, input_slot, CHASSIS_INPUTS, CHASSIS_OUTPUT_NAMES, HUB_INPUTS,
-    HUB_INPUT_STARTS, INPUT_NAMES, SHARED_UNITS, VR_CHASSIS_OUTPUT0,
+    HUB_INPUT_STARTS, INPUT_NAMES, REST_F_CH_Z, SHARED_UNITS, VR_CHASSIS_OUTPUT0,
 };
 
 /// Name of the parameter file in the FMU's `resources/`.
@@ -296,14 +296,35 @@ pub fn chassis_load_values(c: &ChassisLoads) -> [f64; N_CHASSIS_OUTPUTS] {
     std::array::from_fn(|i| v[i / 3][i % 3])
 }
 
-/// The inputs an instance of `susp` starts with: the design load, and the
-/// chassis at rest under the suspension file's gravity.
-pub fn input_starts(susp: &Suspension) -> [f64; N_INPUTS] {
-    let rest = ChassisMotion::at_rest(susp.gravity);
+/// The inputs an instance starts with, the variable table's start values
+/// in [`INPUT_NAMES`] order: the design load, a chassis at rest.
+pub const INPUT_STARTS: [f64; N_INPUTS] = {
     let mut u = [0.0; N_INPUTS];
-    u[..7].copy_from_slice(&HUB_INPUT_STARTS);
-    u[9] = rest.f.z;
+    let mut i = 0;
+    while i < 7 {
+        u[i] = HUB_INPUT_STARTS[i];
+        i += 1;
+    }
+    u[9] = REST_F_CH_Z;
     u
+};
+
+/// Refuse a suspension file whose `gravity` is not the start value of
+/// `f_ch_z`: in the FMUs gravity enters through that input alone, and its
+/// start value (in the XML, the same for every packaging) is what an
+/// importer that leaves it unconnected runs with, so a file's other value
+/// would be silently ignored.
+pub fn check_gravity(susp: &Suspension, file: &Path) -> Result<(), ModelError> {
+    let g = susp.params.gravity;
+    if g == REST_F_CH_Z {
+        return Ok(());
+    }
+    Err(ModelError::Resource(format!(
+        "{}: gravity = {g} m/s2, but the FMU takes gravity through its input f_ch_z, whose start \
+         value (a chassis at rest) is {REST_F_CH_Z}: write {REST_F_CH_Z} in the file and give \
+         another gravity through f_ch_z",
+        file.display()
+    )))
 }
 
 /// The physics FMU instance.
@@ -336,7 +357,7 @@ impl PhysicsFmu {
         PhysicsFmu {
             sd: SpringDamper::of(&susp),
             range: MechanismRange::of(&susp),
-            inputs: input_starts(&susp),
+            inputs: INPUT_STARTS,
             susp: Arc::new(susp),
             fingerprint,
             state: State::default(),
@@ -421,12 +442,13 @@ impl Model for PhysicsFmu {
     fn instantiate(resources: &Path) -> Result<Self, ModelError> {
         let path = resources.join(RESOURCE_FILE);
         let susp = Suspension::from_file(&path).map_err(|e| ModelError::Resource(e.to_string()))?;
+        check_gravity(&susp, &path)?;
         Ok(PhysicsFmu::new(susp))
     }
 
     fn reset(&mut self) {
         self.sd = SpringDamper::of(&self.susp);
-        self.inputs = input_starts(&self.susp);
+        self.inputs = INPUT_STARTS;
         self.state = State::default();
         self.cache = OnceCell::new();
     }
