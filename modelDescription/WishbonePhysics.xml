@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="WishbonePhysics"
-  guid="{46d661b3-7dff-5c98-8d61-c788bde6957f}"
+  guid="{7a42edfa-8cb8-5b0a-af0b-a02c1f7e5026}"
   description="Rigid multibody model of a front-left double-wishbone suspension on a moving chassis: LCA angle as the generalized coordinate, closed-form loop closure, Kane&apos;s equation with the mass and inertia of carrier, UCA, LCA, tie rod and rack in the chassis frame&apos;s motion (inputs f_ch, w_ch, dw_ch; at their start values a chassis at rest under gravity), linear spring/damper with bump and rebound stops, 30 Hz rack actuator, RK4 at 1 ms. Hub loads in the wheel-carrier frame; outputs in the chassis frame (ISO 8855), relative to the chassis: the wheel&apos;s pose and motion, and the corner&apos;s wrench on the chassis with every chassis-side joint&apos;s reaction from the bodies&apos; Newton-Euler equations. Starts at static equilibrium for the initial inputs. Geometry from resources/suspension.json. Model Exchange under a fixed-step explicit Euler solver: stable up to a 0.01 s step, accurate at 0.001 s (the DefaultExperiment stepSize)."
   generationTool="Wishbone 0.1.0"
   variableNamingConvention="flat"
@@ -375,9 +375,9 @@
       <Unknown index="59" dependencies="1 2 3 4 5 6 7 27 28 29 30 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="60" dependencies="1 2 3 4 5 6 7 27 28 29 30 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="61" dependencies="1 2 3 4 5 6 7 27 28 29 30 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="62" dependencies="1 2 3 4 5 6 7 27 28 29 30 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="63" dependencies="1 2 3 4 5 6 7 27 28 29 30 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="64" dependencies="1 2 3 4 5 6 7 27 28 29 30 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="27 28" dependenciesKind="dependent dependent"/>
+      <Unknown index="63" dependencies="27 28" dependenciesKind="dependent dependent"/>
+      <Unknown index="64" dependencies="27 28" dependenciesKind="dependent dependent"/>
       <Unknown index="65" dependencies="1 2 3 4 5 6 7 27 28 29 30 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="66" dependencies="1 2 3 4 5 6 7 27 28 29 30 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="67" dependencies="1 2 3 4 5 6 7 27 28 29 30 35 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>

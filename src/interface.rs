@@ -232,22 +232,30 @@ pub const CHASSIS_OUTPUT_NAMES: [&str; 24] = {
 };
 
 /// The chassis-load outputs of a model whose outputs have `variability`
-/// and depend directly on `dependencies`.
+/// and depend directly on `dependencies`, but for the strut's top-mount
+/// force, which is its law on the strut's motion (`strut_dependencies`,
+/// as `F_lcas`'): honest dependencies keep Simulink from false loops.
 pub const fn chassis_outputs(
     variability: Variability,
     dependencies: &'static [&'static str],
+    strut_dependencies: &'static [&'static str],
 ) -> [Variable; 24] {
     let mut out = [Variable::output("", 0, "", Variability::Continuous, "", &[]); 24];
     let mut i = 0;
     while i < 24 {
         let (name, unit, description) = CHASSIS_OUTPUT_ROWS[i];
+        let strut = i >= 18 && i < 21;
         out[i] = Variable::output(
             name,
             VR_CHASSIS_OUTPUT0 + i as u32,
             unit,
             variability,
             description,
-            dependencies,
+            if strut {
+                strut_dependencies
+            } else {
+                dependencies
+            },
         );
         i += 1;
     }

@@ -140,7 +140,7 @@ const fn discrete(
 const VARIABLES: [Variable; 57] = concat(
     concat::<Variable, 23, 9, 32>(SUSPENSION_VARIABLES, CHASSIS_INPUTS),
     concat::<Variable, 24, 1, 25>(
-        chassis_outputs(Variability::Discrete, INPUTS),
+        chassis_outputs(Variability::Discrete, INPUTS, INPUTS),
         [IN_ENVELOPE],
     ),
 );
@@ -419,18 +419,20 @@ impl NarxFmu {
     /// `in_envelope`: every input `u` the networks see (the left corner's,
     /// with the chassis motion's load) within its training range and the
     /// combination in a grid cell the training data visited; one advisory
-    /// per excursion, with the values the networks see.
+    /// per excursion, with the values the networks see in this corner's
+    /// signs (the mirror is its own inverse).
     fn update_envelope(&mut self, u: &[f64; N_INPUTS]) {
         let excursion = self.nets.iter().find_map(|n| n.excursion(u));
         let hub: [f64; N_HUB] = u[..N_HUB].try_into().expect("hub inputs");
+        let shown = |u: &[f64; N_INPUTS]| self.side.to_left_inputs(u);
         let warning = match excursion {
             Some(i) => Some(Warning::OutsideEnvelope {
                 name: INPUT_NAMES[i],
-                value: u[i],
+                value: shown(u)[i],
             }),
             None if !self.cells.contains(&hub) => Some(Warning::NovelCombination {
                 names: &HUB_INPUT_NAMES,
-                values: hub,
+                values: shown(u)[..N_HUB].try_into().expect("hub inputs"),
             }),
             None => None,
         };

@@ -143,7 +143,7 @@ const fn derivative(
 /// states and derivatives, then the chassis motion and the chassis loads.
 const VARIABLES: [Variable; 67] = concat(
     concat::<Variable, 34, 9, 43>(SUSPENSION_VARIABLES, CHASSIS_INPUTS),
-    chassis_outputs(Variability::Continuous, ALL),
+    chassis_outputs(Variability::Continuous, ALL, STRUT),
 );
 
 /// The chassis-fixed model's table: value references 0..=33.
